@@ -1,0 +1,159 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the lammps-sinter package, distributed under the
+   GNU General Public License, as LAMMPS.
+------------------------------------------------------------------------- */
+
+#include "compute_neck_radius.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "gran_sub_mod_normal_sinter.h"
+#include "granular_model.h"
+#include "group.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "pair_granular.h"
+#include "update.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+
+enum { SUM_NECK, SUM_NECK_RP, COUNT, SUM_DP_RP, NSUMS };
+
+/* ---------------------------------------------------------------------- */
+
+ComputeNeckRadius::ComputeNeckRadius(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), pair(nullptr), fix_history(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "Illegal compute neck/radius command: takes no arguments");
+  if (!atom->radius_flag) error->all(FLERR, "Compute neck/radius requires atom attribute radius");
+
+  scalar_flag = vector_flag = 1;
+  size_vector = 5;
+  extscalar = extvector = 0;
+  vector = new double[size_vector];
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeNeckRadius::~ComputeNeckRadius()
+{
+  delete[] vector;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeNeckRadius::init()
+{
+  pair = dynamic_cast<PairGranular *>(force->pair_match("^granular", 0));
+  if (!pair) error->all(FLERR, "Compute neck/radius requires pair_style granular");
+  // the pair's history fix (its ID carries an instance number in newer LAMMPS)
+  fix_history = nullptr;
+  for (auto *ifix : modify->get_fix_by_style("^NEIGH_HISTORY")) {
+    auto *fh = dynamic_cast<FixNeighHistory *>(ifix);
+    if (fh && fh->pair == pair) fix_history = fh;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputeNeckRadius::compute_scalar()
+{
+  invoked_scalar = update->ntimestep;
+  compute_vector();
+  return scalar = vector[0];
+}
+
+/* ----------------------------------------------------------------------
+   walk the pair's own neighbor list, so that the plastic overlap of each
+   contact can be read from the pair's history (same order as the list)
+------------------------------------------------------------------------- */
+
+void ComputeNeckRadius::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  if (!pair || !pair->list || !pair->list->ilist)
+    error->all(FLERR, "Compute neck/radius: pair granular has no neighbor list yet (before first run)");
+
+  NeighList *list = pair->list;
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int size_history = pair->get_size_history();
+  double **firstvalue = fix_history ? fix_history->firstvalue : nullptr;
+
+  double sums[NSUMS] = {0.0, 0.0, 0.0, 0.0};
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[j] & groupbit)) continue;
+
+      // a pair with a ghost atom is in the lists of two ranks when newton is off
+      if (newton_pair == 0 && j >= nlocal) {
+        const tagint itag = tag[i], jtag = tag[j];
+        if (itag > jtag) {
+          if ((itag + jtag) % 2 == 0) continue;
+        } else if (itag < jtag) {
+          if ((itag + jtag) % 2 == 1) continue;
+        } else {
+          if (x[j][2] < x[i][2]) continue;
+          if (x[j][2] == x[i][2]) {
+            if (x[j][1] < x[i][1]) continue;
+            if (x[j][1] == x[i][1] && x[j][0] < x[i][0]) continue;
+          }
+        }
+      }
+
+      const double dx = x[i][0] - x[j][0];
+      const double dy = x[i][1] - x[j][1];
+      const double dz = x[i][2] - x[j][2];
+      const double radsum = radius[i] + radius[j];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= radsum * radsum) continue;
+
+      const double delta = radsum - sqrt(rsq);
+      const double rp = 2.0 * radius[i] * radius[j] / radsum;
+      const double neck = GranSubModNormalSinter::neck_radius(radius[i], radius[j], delta);
+      sums[SUM_NECK] += neck;
+      sums[SUM_NECK_RP] += neck / rp;
+      sums[COUNT] += 1.0;
+
+      if (firstvalue) {
+        GranularModel *model = pair->models_list[pair->types_indices[type[i]][type[j]]];
+        if (model->normal_model->name == "sinter") {
+          const double *history = &firstvalue[i][size_history * jj];
+          sums[SUM_DP_RP] += history[model->normal_model->history_index] / rp;
+        }
+      }
+    }
+  }
+
+  double all[NSUMS];
+  MPI_Allreduce(sums, all, NSUMS, MPI_DOUBLE, MPI_SUM, world);
+
+  const double ncontacts = all[COUNT];
+  const double inv = (ncontacts > 0.0) ? 1.0 / ncontacts : 0.0;
+  const bigint natoms = group->count(igroup);
+  vector[0] = all[SUM_NECK] * inv;
+  vector[1] = all[SUM_NECK_RP] * inv;
+  vector[2] = ncontacts;
+  vector[3] = all[SUM_DP_RP] * inv;
+  vector[4] = (natoms > 0) ? 2.0 * ncontacts / static_cast<double>(natoms) : 0.0;
+}

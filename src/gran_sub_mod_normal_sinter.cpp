@@ -1,0 +1,382 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the lammps-sinter package, distributed under the
+   GNU General Public License, as LAMMPS.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Sintering normal contact model "sinter"
+
+   Elasto-plastic adhesive contact (Luding, Granular Matter 10 (2008) 235)
+   whose plastic overlap delta_p grows in time by viscous (n = 1, Frenkel) or
+   surface (n = 3) sintering, as in "Initial stage sintering of polymer
+   particles - Experiments and modelling of size-, temperature- and
+   time-dependent contacts". Equations and choices: doc/gran_sub_mod_sinter.rst.
+
+   All laws are written for two spheres with r_p = 2 R_eff. A wall contact
+   (fix wall/gran, fix wall/gran/region) is the sphere and its mirror image:
+   overlap 2 delta, r_p = R_eff, delta_p of the wall contact = half the pair's.
+------------------------------------------------------------------------- */
+
+#include "gran_sub_mod_normal_sinter.h"
+
+#include "error.h"
+#include "granular_model.h"
+#include "math_const.h"
+#include "update.h"
+
+#include <cfloat>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+
+static constexpr int MAX_ITER = 100;
+static constexpr double NULL_COEFF = -1.0;    // what GranularModel stores for "NULL"
+static constexpr double STEPS_PER_COLLISION = 10.0;
+
+enum { PSI_ZERO, PSI_ONE, PSI_HALF, PSI_GENERAL };
+
+/* ---------------------------------------------------------------------- */
+
+GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModNormal(gm, lmp)
+{
+  num_coeffs = 9;
+  cohesive_flag = 1;
+  size_history = 2;
+  nsvector = 3;
+  dt_checked = 0;
+  Fep = 0.0;
+
+  // delta_p and k are scalars: kept as they are when the owner of a pair flips
+  nondefault_history_transfer = 1;
+  transfer_history_factor = new double[size_history];
+  for (int i = 0; i < size_history; i++) transfer_history_factor[i] = +1.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::coeffs_to_local()
+{
+  k1 = coeffs[0];
+  damp = coeffs[1];
+  kcrit = coeffs[2];
+  kc = coeffs[3];
+  phi = coeffs[4];
+  psi = coeffs[5];
+  fa = coeffs[6];
+  tau_s = coeffs[7];
+  n = coeffs[8];
+
+  if (!(k1 > 0.0)) error->all(FLERR, "Illegal sinter normal model: k1 = {} must be > 0", k1);
+  if (!(damp >= 0.0))
+    error->all(FLERR, "Illegal sinter normal model: eta_n0 = {} must be >= 0", damp);
+  if (!(kcrit >= k1))
+    error->all(FLERR, "Illegal sinter normal model: kcrit = {} must be >= k1 = {}", kcrit, k1);
+  if (!(kc >= 0.0)) error->all(FLERR, "Illegal sinter normal model: kc = {} must be >= 0", kc);
+  if (!(phi > 0.0 && phi < 1.0))
+    error->all(FLERR, "Illegal sinter normal model: phi = {} must be in (0,1)", phi);
+  if (!(psi >= 0.0)) error->all(FLERR, "Illegal sinter normal model: psi = {} must be >= 0", psi);
+  if (!(fa > 0.0)) error->all(FLERR, "Illegal sinter normal model: fa = {} must be > 0", fa);
+  if (!(tau_s > 0.0 || tau_s == NULL_COEFF))
+    error->all(FLERR, "Illegal sinter normal model: tau_s = {} must be > 0 (or NULL: no sintering)",
+               tau_s);
+  if (!(n > 0.0)) error->all(FLERR, "Illegal sinter normal model: n = {} must be > 0", n);
+
+  dk = kcrit - k1;
+  invn = 1.0 / n;
+  phin = pow(phi, n);
+  if (psi == 0.0)
+    psi_case = PSI_ZERO;
+  else if (psi == 1.0)
+    psi_case = PSI_ONE;
+  else if (psi == 0.5)
+    psi_case = PSI_HALF;
+  else
+    psi_case = PSI_GENERAL;
+  n_case = (n == 1.0 || n == 2.0 || n == 3.0) ? static_cast<int>(n) : 0;
+}
+
+/* ----------------------------------------------------------------------
+   geometric means as for LAMMPS's other models; psi and n are exponents of
+   the laws and must agree; no sintering if either side has none
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::mix_coeffs(double *icoeffs, double *jcoeffs)
+{
+  if (icoeffs[5] != jcoeffs[5] || icoeffs[8] != jcoeffs[8])
+    error->all(FLERR,
+               "Cannot mix sinter normal models with different psi ({} vs {}) or n ({} vs {}): "
+               "set pair_coeff I J explicitly",
+               icoeffs[5], jcoeffs[5], icoeffs[8], jcoeffs[8]);
+  for (int i = 0; i < num_coeffs; i++) coeffs[i] = mix_geom(icoeffs[i], jcoeffs[i]);
+  coeffs[5] = icoeffs[5];
+  coeffs[8] = icoeffs[8];
+  if (icoeffs[7] == NULL_COEFF || jcoeffs[7] == NULL_COEFF) coeffs[7] = NULL_COEFF;
+  coeffs_to_local();
+}
+
+/* ----------------------------------------------------------------------
+   k(delta_p) = k1 + (kcrit - k1) (delta_p / delta_p^crit)^psi, paper eq. 2
+------------------------------------------------------------------------- */
+
+double GranSubModNormalSinter::stiffness(double delta_p, double rp) const
+{
+  const double xi = delta_p / (phi * rp);
+  double k;
+  switch (psi_case) {
+    case PSI_ZERO:
+      return kcrit;
+    case PSI_ONE:
+      k = k1 + dk * xi;
+      break;
+    case PSI_HALF:
+      k = k1 + dk * sqrt(xi);
+      break;
+    default:
+      k = k1 + dk * pow(xi, psi);
+  }
+  return (k < kcrit) ? k : kcrit;
+}
+
+/* ----------------------------------------------------------------------
+   largest delta_p in [0, dpc] with k(delta_p) (delta - delta_p) = k1 delta
+------------------------------------------------------------------------- */
+
+double GranSubModNormalSinter::loading_plastic_overlap(double delta, double dpc) const
+{
+  if (kcrit * (delta - dpc) >= k1 * delta) return dpc;    // fully sintered
+  if (dk <= 0.0) return 0.0;                               // k = k1: elastic
+
+  if (psi_case == PSI_ZERO) return dk / kcrit * delta;
+  if (psi_case == PSI_ONE) {
+    const double delta_y = k1 * dpc / dk;    // yield overlap
+    return (delta > delta_y) ? delta - delta_y : 0.0;
+  }
+
+  // in xi = delta_p / dpc, the largest root of
+  //   g(xi) = dk (D - xi) - k1 xi^(1-psi) = 0,   D = delta / dpc;
+  // psi < 1: g decreasing and convex, g(0) > 0 > g(min(1, D)): one root
+  const double D = delta / dpc;
+  if (psi_case == PSI_HALF) {
+    // quadratic in s = sqrt(xi): dk s^2 + k1 s - dk D = 0
+    const double s = 2.0 * dk * D / (k1 + sqrt(k1 * k1 + 4.0 * dk * dk * D));
+    return s * s * dpc;
+  }
+  const double e = 1.0 - psi;
+  double lo = 0.0, hi = (D < 1.0) ? D : 1.0;
+  if (psi > 1.0) {
+    // g is concave, g(0+) = -inf: the roots lie right of the maximum of g at
+    // xi_m = (k1 (psi - 1) / dk)^(1/psi); none if g(xi_m) <= 0 (elastic loading)
+    const double xi_m = pow(k1 * (psi - 1.0) / dk, 1.0 / psi);
+    if (xi_m >= hi || dk * (D - xi_m) - k1 * pow(xi_m, e) <= 0.0) return 0.0;
+    lo = xi_m;
+  }
+  double xi = hi;
+  for (int it = 0; it < MAX_ITER; it++) {
+    const double p = (xi > 0.0) ? pow(xi, e) : 0.0;
+    const double g = dk * (D - xi) - k1 * p;
+    if (g > 0.0)
+      lo = xi;
+    else
+      hi = xi;
+    const double dg = -dk - ((xi > 0.0) ? k1 * e * p / xi : 0.0);
+    double next = xi - g / dg;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (fabs(next - xi) <= 4.0 * DBL_EPSILON * next || hi - lo <= 4.0 * DBL_EPSILON * hi) {
+      xi = next;
+      break;
+    }
+    xi = next;
+  }
+  return xi * dpc;
+}
+
+/* ----------------------------------------------------------------------
+   delta_p in [delta, delta_p_now] with k(delta_p) (delta - delta_p) = -kc delta
+   (f_ep = k (delta - delta_p) decreases with delta_p for delta_p > delta)
+------------------------------------------------------------------------- */
+
+double GranSubModNormalSinter::cohesive_plastic_overlap(double delta, double dpc,
+                                                       double delta_p) const
+{
+  if (psi_case == PSI_ZERO) return (kcrit + kc) / kcrit * delta;
+  if (dk <= 0.0) return (k1 + kc) / k1 * delta;
+  if (psi_case == PSI_ONE) {
+    // a dp^2 - (a delta - k1) dp - (k1 + kc) delta = 0, a = dk / dpc, root > delta
+    const double a = dk / dpc;
+    const double b = a * delta - k1;
+    const double c = (k1 + kc) * delta;
+    const double sq = sqrt(b * b + 4.0 * a * c);
+    return (b >= 0.0) ? (b + sq) / (2.0 * a) : 2.0 * c / (sq - b);
+  }
+
+  double lo = delta, hi = delta_p;
+  double dp = hi;
+  for (int it = 0; it < MAX_ITER; it++) {
+    const double xi = dp / dpc;
+    const double p = pow(xi, psi);
+    const double k = k1 + dk * p;
+    const double h = k * (delta - dp) + kc * delta;
+    if (h > 0.0)
+      lo = dp;
+    else
+      hi = dp;
+    const double dh = dk * psi * p / dp * (delta - dp) - k;
+    double next = dp - h / dh;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (fabs(next - dp) <= 4.0 * DBL_EPSILON * next || hi - lo <= 4.0 * DBL_EPSILON * hi) {
+      dp = next;
+      break;
+    }
+    dp = next;
+  }
+  return dp;
+}
+
+/* ----------------------------------------------------------------------
+   paper eq. 3: history first (loading, cohesive or unloading/reloading
+   branch), then f_ep = k(delta_p) (delta - delta_p)
+------------------------------------------------------------------------- */
+
+double GranSubModNormalSinter::elastoplastic_force(double delta, double rp, double &delta_p) const
+{
+  const double dpc = phi * rp;
+  double f = stiffness(delta_p, rp) * (delta - delta_p);
+
+  if (f >= k1 * delta) {
+    // on or above the virgin line k1 delta: plastic loading
+    const double dl = loading_plastic_overlap(delta, dpc);
+    if (dl > delta_p) {
+      delta_p = dl;
+      f = stiffness(delta_p, rp) * (delta - delta_p);
+    }
+  } else if (f < -kc * delta) {
+    // below the cohesive line -kc delta: the plastic overlap shrinks
+    delta_p = cohesive_plastic_overlap(delta, dpc, delta_p);
+    if (delta_p > dpc) delta_p = dpc;
+    f = stiffness(delta_p, rp) * (delta - delta_p);
+  }
+  return f;
+}
+
+/* ----------------------------------------------------------------------
+   paper eq. 4 in u = (delta_p / r_p)^n:  du/dt = (f_ep / f_a) / tau_s,
+   exact over a step of constant force, regular at delta_p = 0 for any n
+------------------------------------------------------------------------- */
+
+double GranSubModNormalSinter::sinter_step(double delta_p, double rp, double fep, double dt) const
+{
+  const double x = delta_p / rp;
+  double u;
+  switch (n_case) {
+    case 1:
+      u = x;
+      break;
+    case 2:
+      u = x * x;
+      break;
+    case 3:
+      u = x * x * x;
+      break;
+    default:
+      u = pow(x, n);
+  }
+  u += dt * fep / (fa * tau_s);
+  if (u <= 0.0) return 0.0;
+  if (u >= phin) return phi * rp;
+  switch (n_case) {
+    case 1:
+      return rp * u;
+    case 2:
+      return rp * sqrt(u);
+    case 3:
+      return rp * cbrt(u);
+    default:
+      return rp * pow(u, invn);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double GranSubModNormalSinter::calculate_forces()
+{
+  // mirror image for walls: overlap 2 delta between spheres of radius R_eff
+  const bool wall = (gm->contact_type != PAIR);
+  const double scale = wall ? 2.0 : 1.0;
+  const double rp = wall ? gm->Reff : 2.0 * gm->Reff;
+  const double delta = scale * gm->delta;
+  double *history = &gm->history[history_index];
+  double delta_p = scale * history[0];
+
+  Fep = elastoplastic_force(delta, rp, delta_p);
+
+  // the force of this step uses delta_p; sintering moves it on for the next
+  double delta_p_next = delta_p;
+  if (gm->history_update) {
+    if (!dt_checked) check_timestep(gm->meff, scale);
+    if (tau_s > 0.0) delta_p_next = sinter_step(delta_p, rp, Fep, gm->dt);
+    history[0] = delta_p_next / scale;
+    history[1] = stiffness(delta_p_next, rp);
+  }
+
+  // per-contact output: the state after this step, as single() sees it later
+  if (gm->calculate_svector) {
+    gm->svector[index_svector] = delta_p_next / scale;
+    gm->svector[index_svector + 1] = stiffness(delta_p_next, rp);
+    gm->svector[index_svector + 2] =
+        neck_radius(gm->radi, (wall && gm->radj < 0.0) ? 0.0 : gm->radj, gm->delta);
+  }
+
+  return Fep - fa;
+}
+
+/* ----------------------------------------------------------------------
+   friction limit from the repulsive part, as for DMT: |f_ep - f_a + 2 f_a|
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::set_fncrit()
+{
+  Fncrit = fabs(Fep + fa);
+}
+
+/* ----------------------------------------------------------------------
+   warn once if the stiffest contact (kcrit) gets fewer than 10 steps per
+   collision time t_c = pi sqrt(m_eff / k); a wall contact has stiffness 2 k
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::check_timestep(double meff, double scale)
+{
+  dt_checked = 1;
+  if (!(meff > 0.0)) return;
+  const double tc = MathConst::MY_PI * sqrt(meff / (scale * kcrit));
+  if (gm->dt * STEPS_PER_COLLISION > tc)
+    error->warning(FLERR,
+                   "Timestep {:.6g} too large for sinter normal model: collision time at kcrit "
+                   "is {:.6g}, resolved by fewer than {} steps",
+                   gm->dt, tc, STEPS_PER_COLLISION);
+}
+
+/* ----------------------------------------------------------------------
+   radius of the intersection circle of two spheres (exact lens geometry):
+   x^2 = delta (2 r1 - delta) (2 r2 - delta) (2 (r1 + r2) - delta) / (4 d^2),
+   d = r1 + r2 - delta; r2 = 0 is a flat wall: x^2 = delta (2 r1 - delta)
+------------------------------------------------------------------------- */
+
+double GranSubModNormalSinter::neck_radius(double r1, double r2, double delta)
+{
+  if (delta <= 0.0) return 0.0;
+  double x2;
+  if (r2 <= 0.0) {
+    x2 = delta * (2.0 * r1 - delta);
+  } else {
+    const double d = r1 + r2 - delta;
+    if (d <= fabs(r1 - r2)) return (r1 == r2) ? r1 : 0.0;    // one sphere inside the other
+    x2 = delta * (2.0 * r1 - delta) * (2.0 * r2 - delta) * (2.0 * (r1 + r2) - delta) / (4.0 * d * d);
+  }
+  return (x2 > 0.0) ? sqrt(x2) : 0.0;
+}

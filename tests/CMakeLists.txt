@@ -1,0 +1,32 @@
+# GoogleTest suites (linked against the LAMMPS library built with this package)
+# and the examples, all run by ctest.
+find_package(GTest REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+# mpirun as root needs explicit permission; tests set it themselves
+set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+
+foreach(_t contact_law sintering lammps_integration parallel)
+  add_executable(test_${_t} test_${_t}.cpp main_mpi.cpp)
+  target_link_libraries(test_${_t} PRIVATE lammps GTest::gtest)
+  target_include_directories(test_${_t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
+
+add_test(NAME contact_law COMMAND test_contact_law)
+add_test(NAME sintering COMMAND test_sintering)
+add_test(NAME lammps_integration COMMAND test_lammps_integration
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME parallel_2ranks
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:test_parallel>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(parallel_2ranks PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2)
+
+# examples: run the input with build/lmp, then check the result against the closed form
+find_package(Python3 COMPONENTS Interpreter)
+set(SINTER_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with numpy and matplotlib")
+foreach(_ex two-particle)
+  add_test(NAME example_${_ex}
+    COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+      bash ${PROJECT_SOURCE_DIR}/examples/${_ex}/run.sh $<TARGET_FILE:lmp>
+      ${CMAKE_CURRENT_BINARY_DIR}/example_${_ex} ${SINTER_PYTHON})
+endforeach()

@@ -1,0 +1,98 @@
+// Small helpers shared by the tests: a LAMMPS instance driven by commands,
+// expressions evaluated between runs, atom data gathered by atom ID.
+#ifndef SINTER_TEST_LAMMPS_FIXTURE_H
+#define SINTER_TEST_LAMMPS_FIXTURE_H
+
+#include "atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "library.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace sinter_test {
+
+inline LAMMPS_NS::LAMMPS *open_lammps(MPI_Comm comm = MPI_COMM_WORLD)
+{
+  const char *args[] = {"lmp", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
+  char **argv = const_cast<char **>(args);
+  return new LAMMPS_NS::LAMMPS(8, argv, comm);
+}
+
+inline void cmd(LAMMPS_NS::LAMMPS *lmp, const std::string &lines)
+{
+  lmp->input->one(lines);
+}
+
+inline void cmds(LAMMPS_NS::LAMMPS *lmp, const std::vector<std::string> &lines)
+{
+  for (const auto &l : lines) lmp->input->one(l);
+}
+
+// value of an equal-style expression (computes must be current: thermo them)
+inline double eval(LAMMPS_NS::LAMMPS *lmp, const std::string &expr)
+{
+  return lammps_eval(lmp, expr.c_str());
+}
+
+// per-atom double vector (x, v, f, omega: 3 values; radius: 1) ordered by atom ID
+inline std::vector<double> gather(LAMMPS_NS::LAMMPS *lmp, const char *name, int count)
+{
+  const auto natoms = static_cast<int>(lmp->atom->natoms);
+  std::vector<double> data(static_cast<size_t>(natoms) * count);
+  lammps_gather_atoms(lmp, const_cast<char *>(name), 1, count, data.data());
+  return data;
+}
+
+// largest distance between two position sets (x y z per atom), by minimum
+// image along the periodic lengths given (0: not periodic)
+inline double max_distance(const std::vector<double> &a, const std::vector<double> &b,
+                           const double len[3])
+{
+  double m = 0.0;
+  for (size_t i = 0; i < a.size(); i++) {
+    double d = a[i] - b[i];
+    const double l = len[i % 3];
+    if (l > 0.0) d -= l * std::round(d / l);
+    m = std::max(m, std::fabs(d));
+  }
+  return m;
+}
+
+// closed-form radius of the intersection circle of two spheres at centre
+// distance d (textbook form, independent of the model's factorised one)
+inline double lens_radius(double r1, double r2, double d)
+{
+  const double t = d * d - r2 * r2 + r1 * r1;
+  return std::sqrt(4.0 * d * d * r1 * r1 - t * t) / (2.0 * d);
+}
+
+// a number as LAMMPS input, exactly
+inline std::string num(double v)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+// the contact model words of the tests: sinter with the given coefficients,
+// velocity damping, no tangential force
+inline std::string sinter_model(double k1, double eta, double kcrit, double kc, double phi,
+                                double psi, double fa, const std::string &tau_s, double n)
+{
+  char buf[512];
+  snprintf(buf, sizeof(buf),
+           "sinter %.17g %.17g %.17g %.17g %.17g %.17g %.17g %s %.17g damping velocity "
+           "tangential linear_nohistory 0 0",
+           k1, eta, kcrit, kc, phi, psi, fa, tau_s.c_str(), n);
+  return buf;
+}
+
+}    // namespace sinter_test
+
+#endif

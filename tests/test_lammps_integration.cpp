@@ -1,0 +1,362 @@
+// The sinter model inside LAMMPS: bad input, restarts, newton on/off,
+// switching sintering off, single() and compute pair/local, mixing, and
+// extreme states.
+
+#include "lammps_fixture.h"
+
+#include "exceptions.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace sinter_test;
+
+namespace {
+
+const std::string GOOD = "1000 5 10000 500 0.2 1 1 100 1";    // k1 eta kcrit kc phi psi fa tau_s n
+const std::string REST = " damping velocity tangential linear_history 500 0.5 0.3";
+
+std::vector<std::string> two_atoms()
+{
+  return {"units si",
+          "atom_style sphere",
+          "boundary f f f",
+          "comm_modify vel yes",
+          "region box block -3 5 -3 3 -3 3",
+          "create_box 2 box",
+          "create_atoms 1 single 0 0 0",
+          "create_atoms 2 single 1.999 0 0",
+          "set group all diameter 2.0",
+          "set group all density 1.0",
+          "pair_style granular"};
+}
+
+// a small packing of overlapping spheres on a base wall, periodic in x and y,
+// sintering quickly so that every branch of the law is visited
+std::vector<std::string> packing(const std::string &newton)
+{
+  return {"units si",
+          "atom_style sphere",
+          "newton " + newton,
+          "boundary p p f",
+          "comm_modify vel yes",
+          "lattice sc 1.95",
+          "region box block 0 5 0 5 -0.5 3.9",
+          "create_box 1 box",
+          "create_atoms 1 box",
+          "set type 1 diameter 2.0",
+          "set type 1 density 0.2387",
+          "displace_atoms all random 0.05 0.05 0.05 8271 units box",
+          "pair_style granular",
+          "pair_coeff * * sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity tangential "
+          "linear_history 40 0.5 0.5",
+          "fix wall all wall/gran granular sinter 100 10 1000 50 0.3 1 1 20 1 damping velocity "
+          "tangential linear_history 40 0.5 0.5 zplane -0.95 7.5",
+          "fix 1 all nve/sphere",
+          "timestep 0.005",
+          "neighbor 0.3 bin",
+          "compute neck all neck/radius",
+          "thermo_style custom step c_neck[1] c_neck[3] c_neck[4]",
+          "thermo 100"};
+}
+
+const double PERIODIC[3] = {5 * 1.95, 5 * 1.95, 0.0};    // the packing's periodic box
+
+// ---------------------------------------------------------------------------
+// bad input ends in an ERROR naming the problem
+
+struct BadInput {
+  std::string coeffs, message;
+};
+
+class Errors : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(Errors, PairCoeff)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, two_atoms());
+  try {
+    cmd(lmp, "pair_coeff * * sinter " + GetParam().coeffs + REST);
+    FAIL() << "no error for " << GetParam().coeffs;
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
+  }
+  delete lmp;
+}
+
+TEST_P(Errors, WallGran)
+{
+  if (GetParam().message.rfind("Illegal pair_coeff", 0) == 0) GTEST_SKIP() << "pair_coeff only";
+  auto *lmp = open_lammps();
+  cmds(lmp, two_atoms());
+  cmd(lmp, "pair_coeff * * sinter " + GOOD + REST);
+  try {
+    cmd(lmp, "fix w all wall/gran granular sinter " + GetParam().coeffs + REST +
+                 " zplane -3 NULL");
+    FAIL() << "no error for " << GetParam().coeffs;
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
+  }
+  delete lmp;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Sinter, Errors,
+    ::testing::Values(BadInput{"-1 5 10000 500 0.2 1 1 100 1", "k1 = -1"},
+                      BadInput{"0 5 10000 500 0.2 1 1 100 1", "k1 = 0"},
+                      BadInput{"1000 -5 10000 500 0.2 1 1 100 1", "eta_n0 = -5"},
+                      BadInput{"1000 5 999 500 0.2 1 1 100 1", "kcrit = 999"},
+                      BadInput{"1000 5 10000 -1 0.2 1 1 100 1", "kc = -1"},
+                      BadInput{"1000 5 10000 500 0 1 1 100 1", "phi = 0"},
+                      BadInput{"1000 5 10000 500 1 1 1 100 1", "phi = 1"},
+                      BadInput{"1000 5 10000 500 1.5 1 1 100 1", "phi = 1.5"},
+                      BadInput{"1000 5 10000 500 0.2 -0.5 1 100 1", "psi = -0.5"},
+                      BadInput{"1000 5 10000 500 0.2 1 0 100 1", "fa = 0"},
+                      BadInput{"1000 5 10000 500 0.2 1 -2 100 1", "fa = -2"},
+                      BadInput{"1000 5 10000 500 0.2 1 1 0 1", "tau_s = 0"},
+                      BadInput{"1000 5 10000 500 0.2 1 1 -5 1", "tau_s = -5"},
+                      BadInput{"1000 5 10000 500 0.2 1 1 100 0", "n = 0"},
+                      BadInput{"1000 5 10000 500 0.2 1 1 100 -3", "n = -3"},
+                      BadInput{"1000 5 10000 500 0.2 1 1 abc 1", "Coefficient 8 of granular sinter"},
+                      BadInput{"1000 5 10000 500 0.2 1 1 100", "Coefficient 9 of granular sinter"},
+                      BadInput{"1000 5 10000 500 0.2 1 1 100 1 7", "Illegal pair_coeff command 7"}));
+
+TEST(ErrorsMore, TooFewAtTheEnd)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, two_atoms());
+  EXPECT_THROW(cmd(lmp, "pair_coeff * * sinter 1000 5 10000"), LAMMPS_NS::LAMMPSException);
+  delete lmp;
+}
+
+TEST(ErrorsMore, MixingDifferentExponents)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, two_atoms());
+  cmd(lmp, "pair_coeff 1 1 sinter 1000 5 10000 500 0.2 1 1 100 1" + REST);
+  cmd(lmp, "pair_coeff 2 2 sinter 1000 5 10000 500 0.2 1 1 100 3" + REST);
+  cmd(lmp, "fix 1 all nve/sphere");
+  try {
+    cmd(lmp, "run 0");
+    FAIL() << "no error for mixing n = 1 with n = 3";
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    EXPECT_NE(std::string(e.what()).find("Cannot mix sinter"), std::string::npos) << e.what();
+  }
+  delete lmp;
+}
+
+TEST(ErrorsMore, TimestepWarning)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, two_atoms());
+  cmd(lmp, "pair_coeff * * sinter " + GOOD + REST);
+  cmd(lmp, "fix 1 all nve/sphere");
+  // m_eff = 2.09 kg, kcrit = 1e4 N/m: t_c = 0.045 s; dt = 0.01 gives 4.5 steps
+  cmd(lmp, "timestep 0.01");
+  ::testing::internal::CaptureStdout();
+  lmp->screen = stdout;
+  cmd(lmp, "run 2");
+  lmp->screen = nullptr;
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("too large for sinter normal model"), std::string::npos) << out;
+  delete lmp;
+}
+
+TEST(ErrorsMore, NeckRadiusNeedsGranular)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, {"units si", "atom_style sphere", "region box block -3 5 -3 3 -3 3",
+             "create_box 1 box", "create_atoms 1 single 0 0 0", "pair_style zero 3.0",
+             "pair_coeff * *", "compute neck all neck/radius", "thermo_style custom step c_neck"});
+  try {
+    cmd(lmp, "run 0");
+    FAIL();
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    EXPECT_NE(std::string(e.what()).find("requires pair_style granular"), std::string::npos);
+  }
+  EXPECT_THROW(cmd(lmp, "compute n2 all neck/radius extra"), LAMMPS_NS::LAMMPSException);
+  delete lmp;
+}
+
+// ---------------------------------------------------------------------------
+// mixing: geometric means as for LAMMPS's other models; NULL tau_s wins
+
+TEST(Mixing, GeometricMeans)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, two_atoms());
+  cmd(lmp, "pair_coeff 1 1 sinter 1000 4 10000 400 0.2 1 1 100 1" + REST);
+  cmd(lmp, "pair_coeff 2 2 sinter 4000 16 40000 100 0.2 1 4 400 1" + REST);
+  cmds(lmp, {"fix 1 all nve/sphere", "timestep 1e-4", "compute pl all pair/local p14",
+             "compute k all reduce max c_pl inputs local", "thermo_style custom step c_k", "run 0"});
+  // elastic contact at delta = 0.001 < delta_y: k = k1 = sqrt(1000 * 4000)
+  EXPECT_NEAR(eval(lmp, "c_k"), 2000.0, 1e-9);
+  delete lmp;
+}
+
+// ---------------------------------------------------------------------------
+// single() reports delta_p, k and the neck radius without changing history
+
+TEST(Single, ReportsHistoryWithoutChangingIt)
+{
+  std::vector<double> with, without;
+  for (int use_single : {0, 1}) {
+    auto *lmp = open_lammps();
+    cmds(lmp, two_atoms());
+    cmds(lmp, {"pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 100 1" + REST,
+               "fix 1 all nve/sphere", "timestep 1e-3", "thermo_style custom step",
+               "thermo 1000"});
+    if (use_single)
+      cmds(lmp, {"compute pl all pair/local p13 p14 p15",
+                 "compute r all reduce max c_pl[1] c_pl[2] c_pl[3] inputs local",
+                 "thermo_style custom step c_r[1] c_r[2] c_r[3]", "thermo 1"});
+    cmd(lmp, "run 500");
+    auto x = gather(lmp, "x", 3);
+    if (use_single) {
+      with = x;
+      const double dp = eval(lmp, "c_r[1]"), k = eval(lmp, "c_r[2]"), neck = eval(lmp, "c_r[3]");
+      const double d = x[3] - x[0];
+      EXPECT_GT(dp, 0.0);
+      // k(delta_p) of the linear law: k1 + (kcrit - k1) delta_p / (phi r_p), r_p = 1
+      EXPECT_NEAR(k, 1000.0 + 9000.0 * dp / 0.2, 1e-9 * k);
+      EXPECT_NEAR(neck, lens_radius(1.0, 1.0, d), 1e-12);
+      // run 0 and single() do not advance the history
+      cmd(lmp, "run 0");
+      EXPECT_DOUBLE_EQ(eval(lmp, "c_r[1]"), dp);
+    } else {
+      without = x;
+    }
+    delete lmp;
+  }
+  EXPECT_EQ(with, without);
+}
+
+// ---------------------------------------------------------------------------
+// sintering switched off between runs by re-issuing pair_coeff with tau_s NULL
+
+TEST(StopSintering, PairCoeffWithNullTauKeepsHistory)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, two_atoms());
+  // tau_s = 1000: approach speed 1e-3, damping force 5e-3 f_a
+  cmds(lmp, {"pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 1000 1" + REST,
+             "fix 1 all nve/sphere", "timestep 1e-3", "compute pl all pair/local p13",
+             "compute r all reduce max c_pl inputs local", "compute neck all neck/radius",
+             "thermo_style custom step c_r c_neck[3]", "thermo 100", "run 2000"});
+  const double dp_sintered = eval(lmp, "c_r");
+  EXPECT_NEAR(dp_sintered, 2.0 / 1000.0, 0.01 * 2.0 / 1000.0);    // r_p t / tau_s
+  cmd(lmp, "pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 NULL 1" + REST);
+  cmd(lmp, "run 2000");
+  EXPECT_EQ(eval(lmp, "c_neck[3]"), 1.0);
+  EXPECT_NEAR(eval(lmp, "c_r"), dp_sintered, 1e-12);
+  // and on again
+  cmd(lmp, "pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 1000 1" + REST);
+  cmd(lmp, "run 1000");
+  EXPECT_NEAR(eval(lmp, "c_r"), 3.0 / 1000.0, 0.01 * 3.0 / 1000.0);
+  delete lmp;
+}
+
+// ---------------------------------------------------------------------------
+// newton on and off give the same trajectory
+
+TEST(Consistency, NewtonOnOff)
+{
+  std::vector<double> x[2];
+  double neck[2], contacts[2];
+  int idx = 0;
+  for (const char *newton : {"on", "off"}) {
+    auto *lmp = open_lammps();
+    cmds(lmp, packing(newton));
+    cmd(lmp, "run 1000");
+    x[idx] = gather(lmp, "x", 3);
+    neck[idx] = eval(lmp, "c_neck[1]");
+    contacts[idx] = eval(lmp, "c_neck[3]");
+    idx++;
+    delete lmp;
+  }
+  EXPECT_GT(contacts[0], 100.0);
+  EXPECT_EQ(contacts[0], contacts[1]);
+  EXPECT_NEAR(neck[0], neck[1], 1e-10 * neck[0]);
+  EXPECT_LT(max_distance(x[0], x[1], PERIODIC), 1e-10);
+}
+
+// ---------------------------------------------------------------------------
+// a run continued from write_restart / read_restart matches the continuous one
+
+TEST(Restart, MatchesContinuousRun)
+{
+  const std::string file = "sinter_restart_test.restart";
+  auto *lmp = open_lammps();
+  cmds(lmp, packing("on"));
+  cmd(lmp, "run 500");
+  cmd(lmp, "write_restart " + file);
+  cmd(lmp, "run 500");
+  const auto x_cont = gather(lmp, "x", 3);
+  const double neck_cont = eval(lmp, "c_neck[1]"), dp_cont = eval(lmp, "c_neck[4]");
+  const double contacts_cont = eval(lmp, "c_neck[3]");
+  delete lmp;
+
+  // the restarted script re-defines what a restart file does not hold (fixes,
+  // computes, neighbor settings), but neither pair_style nor its coefficients
+  lmp = open_lammps();
+  const auto p = packing("on");
+  cmds(lmp, {"read_restart " + file, p[14], p[15], p[17], p[18], p[19], p[20]});
+  cmd(lmp, "run 500");
+  const auto x_rest = gather(lmp, "x", 3);
+  EXPECT_EQ(eval(lmp, "c_neck[3]"), contacts_cont);
+  EXPECT_NEAR(eval(lmp, "c_neck[1]"), neck_cont, 1e-10 * neck_cont);
+  EXPECT_NEAR(eval(lmp, "c_neck[4]"), dp_cont, 1e-10 * dp_cont);
+  EXPECT_LT(max_distance(x_cont, x_rest, PERIODIC), 1e-10);
+  delete lmp;
+  std::remove(file.c_str());
+}
+
+// ---------------------------------------------------------------------------
+// extreme states stay finite
+
+bool all_finite(const std::vector<double> &v)
+{
+  for (double a : v)
+    if (!std::isfinite(a)) return false;
+  return true;
+}
+
+TEST(Extremes, DeepOverlapBreakReformUnequalWall)
+{
+  for (double psi : {1.0, 0.5, 0.0, 2.0}) {
+    for (double n : {1.0, 3.0, 2.5}) {
+      auto *lmp = open_lammps();
+      const std::string law = "sinter 1000 5 10000 500 0.2 " + num(psi) + " 1 1 " + num(n) +
+          " damping velocity tangential linear_history 500 0.5 0.3 rolling sds 500 5 0.1";
+      cmds(lmp, {"units si", "atom_style sphere", "boundary m m m", "comm_modify vel yes",
+                 "region box block -4 6 -4 4 -3 5", "create_box 1 box",
+                 // deep overlap past the fully sintered limit
+                 "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.8 0 0",
+                 // a tiny sphere deep inside a large one (radius ratio 100)
+                 "create_atoms 1 single 3 0 0", "create_atoms 1 single 3.9 0 0",
+                 // on the wall
+                 "create_atoms 1 single -2 2 -1.9",
+                 "set atom 1*3 diameter 2.0", "set atom 4 diameter 0.02",
+                 "set atom 5 diameter 2.0", "set group all density 1.0",
+                 "velocity all set 0 0 0", "pair_style granular", "pair_coeff * * " + law,
+                 "fix w all wall/gran granular " + law + " zplane -3 NULL",
+                 "fix 1 all nve/sphere", "timestep 1e-4", "thermo 1000"});
+      cmd(lmp, "run 2000");
+      // pull the deep pair apart (contact breaks) and push it back (re-forms)
+      cmd(lmp, "velocity all set 0 0 0");
+      cmd(lmp, "set atom 2 x 2.5");
+      cmd(lmp, "run 100");
+      cmd(lmp, "set atom 2 x 1.9");
+      cmd(lmp, "run 2000");
+      for (const char *q : {"x", "v", "f", "omega"})
+        EXPECT_TRUE(all_finite(gather(lmp, q, 3))) << q << " psi " << psi << " n " << n;
+      delete lmp;
+    }
+  }
+}
+
+}    // namespace

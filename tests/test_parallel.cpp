@@ -1,0 +1,142 @@
+// Run under mpirun -np 2: the same sintering packing on 2 ranks (newton on and
+// off) and on 1 rank (a communicator of rank 0 alone) gives the same trajectory
+// and the same compute neck/radius values; contacts across rank boundaries and
+// periodic images are counted once.
+
+#include "lammps_fixture.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace sinter_test;
+
+namespace {
+
+std::vector<std::string> packing(const std::string &newton, const std::string &procs)
+{
+  // atoms one by one, so that atom IDs do not depend on the number of ranks
+  std::vector<std::string> atoms;
+  for (int k = 0; k < 3; k++)
+    for (int j = 0; j < 6; j++)
+      for (int i = 0; i < 6; i++)
+        atoms.push_back("create_atoms 1 single " + num(1.95 * i) + " " + num(1.95 * j) + " " +
+                        num(1.95 * k) + " units box");
+  std::vector<std::string> lines = {"units si",
+          "atom_style sphere",
+          "newton " + newton,
+          "boundary p p f",
+          "processors " + procs,
+          "comm_modify vel yes",
+          "lattice sc 1.95",
+          "region box block 0 6 0 6 -0.5 2.9",
+          "create_box 1 box"};
+  lines.insert(lines.end(), atoms.begin(), atoms.end());
+  const std::vector<std::string> rest = {
+          "set type 1 diameter 2.0",
+          "set type 1 density 0.2387",
+          "displace_atoms all random 0.05 0.05 0.05 8271 units box",
+          "pair_style granular",
+          "pair_coeff * * sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity tangential "
+          "linear_history 40 0.5 0.5",
+          "fix wall all wall/gran granular sinter 100 10 1000 50 0.3 1 1 20 1 damping velocity "
+          "tangential linear_history 40 0.5 0.5 zplane -0.95 7.5",
+          "fix 1 all nve/sphere",
+          "timestep 0.005",
+          "neighbor 0.3 bin",
+          "compute neck all neck/radius",
+          "thermo_style custom step c_neck[*]",
+          "thermo 100"};
+  lines.insert(lines.end(), rest.begin(), rest.end());
+  return lines;
+}
+
+struct Result {
+  std::vector<double> x;
+  double neck[5];
+};
+
+Result run_packing(MPI_Comm comm, const std::string &newton, const std::string &procs)
+{
+  auto *lmp = open_lammps(comm);
+  cmds(lmp, packing(newton, procs));
+  cmd(lmp, "run 1000");
+  Result r;
+  r.x = gather(lmp, "x", 3);
+  for (int k = 0; k < 5; k++) r.neck[k] = eval(lmp, "c_neck[" + std::to_string(k + 1) + "]");
+  delete lmp;
+  return r;
+}
+
+int world_rank()
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  return me;
+}
+
+TEST(Parallel, TwoRanksMatchOneRank)
+{
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  ASSERT_EQ(nprocs, 2) << "run with mpirun -np 2";
+
+  const Result on2 = run_packing(MPI_COMM_WORLD, "on", "2 1 1");
+  const Result off2 = run_packing(MPI_COMM_WORLD, "off", "1 2 1");
+
+  MPI_Comm self;
+  MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
+  const Result on1 = run_packing(self, "on", "1 1 1");
+  MPI_Comm_free(&self);
+
+  EXPECT_GT(on1.neck[2], 200.0);    // contacts
+  EXPECT_GT(on1.neck[3], 0.05);     // mean delta_p / r_p: sintered
+  for (const Result *r : {&on2, &off2}) {
+    const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
+    EXPECT_LT(max_distance(r->x, on1.x, periodic), 1e-10);
+    EXPECT_EQ(r->neck[2], on1.neck[2]);
+    for (int k : {0, 1, 3, 4}) EXPECT_NEAR(r->neck[k], on1.neck[k], 1e-10 * on1.neck[k]) << k;
+  }
+}
+
+// two spheres in a periodic box of length 3.9 touch twice (directly and
+// through the boundary); one sphere in a box of 1.95 touches its own image:
+// each contact is counted once, on any number of ranks, newton on or off
+TEST(Parallel, PeriodicImagesCountedOnce)
+{
+  for (const char *newton : {"on", "off"}) {
+    for (int nranks : {1, 2}) {
+      MPI_Comm comm = MPI_COMM_WORLD;
+      MPI_Comm self = MPI_COMM_NULL;
+      if (nranks == 1) {
+        MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
+        comm = self;
+      }
+      const std::string procs = (nranks == 2) ? "2 1 1" : "1 1 1";
+      for (int natoms : {2, 1}) {
+        const double L = 1.95 * natoms;
+        auto *lmp = open_lammps(comm);
+        cmds(lmp, {"units si", "atom_style sphere", "newton " + std::string(newton),
+                   "boundary p f f", "processors " + procs, "comm_modify vel yes",
+                   "region box block 0 " + num(L) + " -3 3 -3 3", "create_box 1 box",
+                   "create_atoms 1 single 0.4 0 0"});
+        if (natoms == 2) cmd(lmp, "create_atoms 1 single 2.35 0 0");
+        cmds(lmp, {"set type 1 diameter 2.0", "set type 1 density 0.2387", "pair_style granular",
+                   "pair_coeff * * sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity "
+                   "tangential linear_history 40 0.5 0.5",
+                   "fix 1 all nve/sphere", "timestep 0.005", "compute neck all neck/radius",
+                   "thermo_style custom step c_neck[*]", "run 0"});
+        const double expected_neck = lens_radius(1.0, 1.0, 1.95);
+        EXPECT_EQ(eval(lmp, "c_neck[3]"), natoms) << newton << " " << nranks << " ranks";
+        EXPECT_NEAR(eval(lmp, "c_neck[1]"), expected_neck, 1e-12);
+        EXPECT_NEAR(eval(lmp, "c_neck[5]"), 2.0, 1e-12);
+        delete lmp;
+      }
+      if (self != MPI_COMM_NULL) MPI_Comm_free(&self);
+    }
+  }
+}
+
+}    // namespace
