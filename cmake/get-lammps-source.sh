@@ -6,15 +6,16 @@
 # folder, so the machine's apt setup is left untouched. Only the upstream tarball
 # (*.orig.tar.xz) is needed; its SHA-256 is checked against the value below.
 #
-# usage: get-lammps-source.sh CACHE_DIR        prints the path of the unpacked tree
+# usage: get-lammps-source.sh CACHE_DIR [VERSION SUITE TARBALL SHA256]
+#   prints the path of the unpacked tree; the default is Debian 13's LAMMPS
+#   "4 Feb 2025"; cmake/check-lammps-newer.sh passes sid's "4 Jul 2026".
 set -euo pipefail
 
-VERSION="20250204+dfsg.1"
-TARBALL="lammps_${VERSION}.orig.tar.xz"
-SHA256="${LAMMPS_TARBALL_SHA256:-3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7}"
-SUITE="trixie"
-
-cache="${1:?usage: $0 CACHE_DIR}"
+cache="${1:?usage: $0 CACHE_DIR [VERSION SUITE TARBALL SHA256]}"
+VERSION="${2:-20250204+dfsg.1}"
+SUITE="${3:-trixie}"
+TARBALL="${4:-lammps_${VERSION}.orig.tar.xz}"
+SHA256="${5:-3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7}"
 mkdir -p "$cache"
 cache=$(cd "$cache" && pwd)
 tree="$cache/lammps-${VERSION}"
@@ -42,8 +43,9 @@ if [ ! -f "$cache/$TARBALL" ]; then
 
   apt_dir="$cache/apt"
   mkdir -p "$apt_dir/lists/partial" "$apt_dir/sources.list.d"
+  rm -f "$apt_dir/sources.list.d/"*.sources
   keyring=/usr/share/keyrings/debian-archive-keyring.gpg
-  cat > "$apt_dir/sources.list.d/trixie-src.sources" <<SRC
+  cat > "$apt_dir/sources.list.d/lammps-src.sources" <<SRC
 Types: deb-src
 URIs: $uri
 Suites: $SUITE
@@ -58,7 +60,8 @@ SRC
   apt-get "${aptopts[@]}" update >&2
   log "downloading $TARBALL"
   # --download-only fetches the orig tarball first; a missing .dsc later is harmless
-  (cd "$cache" && apt-get "${aptopts[@]}" source --download-only lammps >&2) || true
+  (cd "$cache" && apt-get "${aptopts[@]}" source --download-only --tar-only lammps >&2) ||
+    (cd "$cache" && apt-get "${aptopts[@]}" source --download-only lammps >&2) || true
   [ -f "$cache/$TARBALL" ] || { log "download of $TARBALL failed"; exit 1; }
 fi
 
@@ -72,8 +75,13 @@ log "unpacking $TARBALL"
 tmp="$cache/unpack.$$"
 rm -rf "$tmp"
 mkdir -p "$tmp"
-tar -xJf "$cache/$TARBALL" -C "$tmp"
-top=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d | head -n 1)
-mv "$top" "$tree"
-rm -rf "$tmp"
+tar -xaf "$cache/$TARBALL" -C "$tmp"
+# one top-level folder, or (newer Debian tarballs) the tree itself
+if [ -d "$tmp/src" ]; then
+  mv "$tmp" "$tree"
+else
+  top=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d | head -n 1)
+  mv "$top" "$tree"
+  rm -rf "$tmp"
+fi
 echo "$tree"

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Install what the build, the tests and the tools need, from Debian's archive:
+# compilers and CMake, Open MPI, FFTW3, GoogleTest, Python 3 with numpy and
+# matplotlib, and xz/apt for fetching the LAMMPS source. Idempotent; as root.
+set -euo pipefail
+pkgs=(build-essential cmake git ca-certificates xz-utils
+  libopenmpi-dev openmpi-bin libfftw3-dev libgtest-dev
+  libpng-dev libjpeg-dev zlib1g-dev
+  python3 python3-numpy python3-matplotlib)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "[install-deps] installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "[install-deps] all packages present"
+fi
