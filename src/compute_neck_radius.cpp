@@ -81,7 +81,8 @@ void ComputeNeckRadius::compute_vector()
 {
   invoked_vector = update->ntimestep;
   if (!pair || !pair->list || !pair->list->ilist)
-    error->all(FLERR, "Compute neck/radius: pair granular has no neighbor list yet (before first run)");
+    error->all(FLERR,
+               "Compute neck/radius: pair granular has no neighbor list yet (before first run)");
 
   NeighList *list = pair->list;
   double **x = atom->x;

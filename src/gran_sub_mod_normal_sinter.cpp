@@ -150,7 +150,7 @@ double GranSubModNormalSinter::stiffness(double delta_p, double rp) const
 double GranSubModNormalSinter::loading_plastic_overlap(double delta, double dpc) const
 {
   if (kcrit * (delta - dpc) >= k1 * delta) return dpc;    // fully sintered
-  if (dk <= 0.0) return 0.0;                               // k = k1: elastic
+  if (dk <= 0.0) return 0.0;                              // k = k1: elastic
 
   if (psi_case == PSI_ZERO) return dk / kcrit * delta;
   if (psi_case == PSI_ONE) {
@@ -202,7 +202,7 @@ double GranSubModNormalSinter::loading_plastic_overlap(double delta, double dpc)
 ------------------------------------------------------------------------- */
 
 double GranSubModNormalSinter::cohesive_plastic_overlap(double delta, double dpc,
-                                                       double delta_p) const
+                                                        double delta_p) const
 {
   if (psi_case == PSI_ZERO) return (kcrit + kc) / kcrit * delta;
   if (dk <= 0.0) return (k1 + kc) / k1 * delta;
@@ -376,7 +376,8 @@ double GranSubModNormalSinter::neck_radius(double r1, double r2, double delta)
   } else {
     const double d = r1 + r2 - delta;
     if (d <= fabs(r1 - r2)) return (r1 == r2) ? r1 : 0.0;    // one sphere inside the other
-    x2 = delta * (2.0 * r1 - delta) * (2.0 * r2 - delta) * (2.0 * (r1 + r2) - delta) / (4.0 * d * d);
+    x2 =
+        delta * (2.0 * r1 - delta) * (2.0 * r2 - delta) * (2.0 * (r1 + r2) - delta) / (4.0 * d * d);
   }
   return (x2 > 0.0) ? sqrt(x2) : 0.0;
 }

@@ -44,7 +44,10 @@ struct Law {
         long double l = lo, u = hi;
         for (int it = 0; it < 200; it++) {
           const long double m = 0.5L * (l + u);
-          if (h(m) >= 0) l = m; else u = m;
+          if (h(m) >= 0)
+            l = m;
+          else
+            u = m;
         }
         return l;
       }
@@ -59,14 +62,20 @@ struct Law {
   {
     const long double dpc = phi * rp;
     if (fep(delta, dp) >= k1 * delta) {
-      const long double dl =
-          largest_root([&](long double x) { return fep(delta, x) - k1 * delta; }, 0.0L, dpc);
+      const long double dl = largest_root(
+          [&](long double x) {
+            return fep(delta, x) - k1 * delta;
+          },
+          0.0L, dpc);
       dp = std::max(dp, dl);
     } else if (fep(delta, dp) < -kc * delta) {
       long double l = delta, u = dp;    // fep + kc delta > 0 at l, < 0 at u
       for (int it = 0; it < 200; it++) {
         const long double m = 0.5L * (l + u);
-        if (fep(delta, m) + kc * delta > 0) l = m; else u = m;
+        if (fep(delta, m) + kc * delta > 0)
+          l = m;
+        else
+          u = m;
       }
       dp = 0.5L * (l + u);
     }
@@ -97,15 +106,14 @@ TEST_P(ContactLaw, ForceFollowsPiecewiseLaw)
   const double dpc = law.phi * law.rp;
 
   auto *lmp = open_lammps();
-  cmds(lmp, {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
-             "region box block -3 5 -3 3 -3 3", "create_box 1 box",
-             "create_atoms 1 single 0 0 0", "create_atoms 1 single 2 0 0",
-             "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
-             "pair_style granular",
-             "pair_coeff * * " + sinter_model(law.k1, 0.0, law.kcrit, law.kc, law.phi, psi,
-                                              law.fa, "NULL", 1.0),
-             "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes", "timestep 1e-6",
-             "thermo 1"});
+  cmds(lmp,
+       {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
+        "region box block -3 5 -3 3 -3 3", "create_box 1 box", "create_atoms 1 single 0 0 0",
+        "create_atoms 1 single 2 0 0", "set type 1 diameter 2.0", "set type 1 density 1.0",
+        "velocity all set 0 0 0", "pair_style granular",
+        "pair_coeff * * " +
+            sinter_model(law.k1, 0.0, law.kcrit, law.kc, law.phi, psi, law.fa, "NULL", 1.0),
+        "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes", "timestep 1e-6", "thermo 1"});
 
   long double dp_ref = 0.0L;
   double max_err = 0.0, fscale = law.k1 * dpc;

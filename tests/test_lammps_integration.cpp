@@ -95,8 +95,7 @@ TEST_P(Errors, WallGran)
   cmds(lmp, two_atoms());
   cmd(lmp, "pair_coeff * * sinter " + GOOD + REST);
   try {
-    cmd(lmp, "fix w all wall/gran granular sinter " + GetParam().coeffs + REST +
-                 " zplane -3 NULL");
+    cmd(lmp, "fix w all wall/gran granular sinter " + GetParam().coeffs + REST + " zplane -3 NULL");
     FAIL() << "no error for " << GetParam().coeffs;
   } catch (LAMMPS_NS::LAMMPSException &e) {
     EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
@@ -106,24 +105,25 @@ TEST_P(Errors, WallGran)
 
 INSTANTIATE_TEST_SUITE_P(
     Sinter, Errors,
-    ::testing::Values(BadInput{"-1 5 10000 500 0.2 1 1 100 1", "k1 = -1"},
-                      BadInput{"0 5 10000 500 0.2 1 1 100 1", "k1 = 0"},
-                      BadInput{"1000 -5 10000 500 0.2 1 1 100 1", "eta_n0 = -5"},
-                      BadInput{"1000 5 999 500 0.2 1 1 100 1", "kcrit = 999"},
-                      BadInput{"1000 5 10000 -1 0.2 1 1 100 1", "kc = -1"},
-                      BadInput{"1000 5 10000 500 0 1 1 100 1", "phi = 0"},
-                      BadInput{"1000 5 10000 500 1 1 1 100 1", "phi = 1"},
-                      BadInput{"1000 5 10000 500 1.5 1 1 100 1", "phi = 1.5"},
-                      BadInput{"1000 5 10000 500 0.2 -0.5 1 100 1", "psi = -0.5"},
-                      BadInput{"1000 5 10000 500 0.2 1 0 100 1", "fa = 0"},
-                      BadInput{"1000 5 10000 500 0.2 1 -2 100 1", "fa = -2"},
-                      BadInput{"1000 5 10000 500 0.2 1 1 0 1", "tau_s = 0"},
-                      BadInput{"1000 5 10000 500 0.2 1 1 -5 1", "tau_s = -5"},
-                      BadInput{"1000 5 10000 500 0.2 1 1 100 0", "n = 0"},
-                      BadInput{"1000 5 10000 500 0.2 1 1 100 -3", "n = -3"},
-                      BadInput{"1000 5 10000 500 0.2 1 1 abc 1", "Coefficient 8 of granular sinter"},
-                      BadInput{"1000 5 10000 500 0.2 1 1 100", "Coefficient 9 of granular sinter"},
-                      BadInput{"1000 5 10000 500 0.2 1 1 100 1 7", "Illegal pair_coeff command 7"}));
+    ::testing::Values(
+        BadInput{"-1 5 10000 500 0.2 1 1 100 1", "k1 = -1"},
+        BadInput{"0 5 10000 500 0.2 1 1 100 1", "k1 = 0"},
+        BadInput{"1000 -5 10000 500 0.2 1 1 100 1", "eta_n0 = -5"},
+        BadInput{"1000 5 999 500 0.2 1 1 100 1", "kcrit = 999"},
+        BadInput{"1000 5 10000 -1 0.2 1 1 100 1", "kc = -1"},
+        BadInput{"1000 5 10000 500 0 1 1 100 1", "phi = 0"},
+        BadInput{"1000 5 10000 500 1 1 1 100 1", "phi = 1"},
+        BadInput{"1000 5 10000 500 1.5 1 1 100 1", "phi = 1.5"},
+        BadInput{"1000 5 10000 500 0.2 -0.5 1 100 1", "psi = -0.5"},
+        BadInput{"1000 5 10000 500 0.2 1 0 100 1", "fa = 0"},
+        BadInput{"1000 5 10000 500 0.2 1 -2 100 1", "fa = -2"},
+        BadInput{"1000 5 10000 500 0.2 1 1 0 1", "tau_s = 0"},
+        BadInput{"1000 5 10000 500 0.2 1 1 -5 1", "tau_s = -5"},
+        BadInput{"1000 5 10000 500 0.2 1 1 100 0", "n = 0"},
+        BadInput{"1000 5 10000 500 0.2 1 1 100 -3", "n = -3"},
+        BadInput{"1000 5 10000 500 0.2 1 1 abc 1", "Coefficient 8 of granular sinter"},
+        BadInput{"1000 5 10000 500 0.2 1 1 100", "Coefficient 9 of granular sinter"},
+        BadInput{"1000 5 10000 500 0.2 1 1 100 1 7", "Illegal pair_coeff command 7"}));
 
 TEST(ErrorsMore, TooFewAtTheEnd)
 {
@@ -169,9 +169,10 @@ TEST(ErrorsMore, TimestepWarning)
 TEST(ErrorsMore, NeckRadiusNeedsGranular)
 {
   auto *lmp = open_lammps();
-  cmds(lmp, {"units si", "atom_style sphere", "region box block -3 5 -3 3 -3 3",
-             "create_box 1 box", "create_atoms 1 single 0 0 0", "pair_style zero 3.0",
-             "pair_coeff * *", "compute neck all neck/radius", "thermo_style custom step c_neck"});
+  cmds(lmp,
+       {"units si", "atom_style sphere", "region box block -3 5 -3 3 -3 3", "create_box 1 box",
+        "create_atoms 1 single 0 0 0", "pair_style zero 3.0", "pair_coeff * *",
+        "compute neck all neck/radius", "thermo_style custom step c_neck"});
   try {
     cmd(lmp, "run 0");
     FAIL();
@@ -191,8 +192,9 @@ TEST(Mixing, GeometricMeans)
   cmds(lmp, two_atoms());
   cmd(lmp, "pair_coeff 1 1 sinter 1000 4 10000 400 0.2 1 1 100 1" + REST);
   cmd(lmp, "pair_coeff 2 2 sinter 4000 16 40000 100 0.2 1 4 400 1" + REST);
-  cmds(lmp, {"fix 1 all nve/sphere", "timestep 1e-4", "compute pl all pair/local p14",
-             "compute k all reduce max c_pl inputs local", "thermo_style custom step c_k", "run 0"});
+  cmds(lmp,
+       {"fix 1 all nve/sphere", "timestep 1e-4", "compute pl all pair/local p14",
+        "compute k all reduce max c_pl inputs local", "thermo_style custom step c_k", "run 0"});
   // elastic contact at delta = 0.001 < delta_y: k = k1 = sqrt(1000 * 4000)
   EXPECT_NEAR(eval(lmp, "c_k"), 2000.0, 1e-9);
   delete lmp;
@@ -207,13 +209,14 @@ TEST(Single, ReportsHistoryWithoutChangingIt)
   for (int use_single : {0, 1}) {
     auto *lmp = open_lammps();
     cmds(lmp, two_atoms());
-    cmds(lmp, {"pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 100 1" + REST,
-               "fix 1 all nve/sphere", "timestep 1e-3", "thermo_style custom step",
-               "thermo 1000"});
+    cmds(lmp,
+         {"pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 100 1" + REST, "fix 1 all nve/sphere",
+          "timestep 1e-3", "thermo_style custom step", "thermo 1000"});
     if (use_single)
-      cmds(lmp, {"compute pl all pair/local p13 p14 p15",
-                 "compute r all reduce max c_pl[1] c_pl[2] c_pl[3] inputs local",
-                 "thermo_style custom step c_r[1] c_r[2] c_r[3]", "thermo 1"});
+      cmds(lmp,
+           {"compute pl all pair/local p13 p14 p15",
+            "compute r all reduce max c_pl[1] c_pl[2] c_pl[3] inputs local",
+            "thermo_style custom step c_r[1] c_r[2] c_r[3]", "thermo 1"});
     cmd(lmp, "run 500");
     auto x = gather(lmp, "x", 3);
     if (use_single) {
@@ -243,10 +246,11 @@ TEST(StopSintering, PairCoeffWithNullTauKeepsHistory)
   auto *lmp = open_lammps();
   cmds(lmp, two_atoms());
   // tau_s = 1000: approach speed 1e-3, damping force 5e-3 f_a
-  cmds(lmp, {"pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 1000 1" + REST,
-             "fix 1 all nve/sphere", "timestep 1e-3", "compute pl all pair/local p13",
-             "compute r all reduce max c_pl inputs local", "compute neck all neck/radius",
-             "thermo_style custom step c_r c_neck[3]", "thermo 100", "run 2000"});
+  cmds(lmp,
+       {"pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 1000 1" + REST, "fix 1 all nve/sphere",
+        "timestep 1e-3", "compute pl all pair/local p13",
+        "compute r all reduce max c_pl inputs local", "compute neck all neck/radius",
+        "thermo_style custom step c_r c_neck[3]", "thermo 100", "run 2000"});
   const double dp_sintered = eval(lmp, "c_r");
   EXPECT_NEAR(dp_sintered, 2.0 / 1000.0, 0.01 * 2.0 / 1000.0);    // r_p t / tau_s
   cmd(lmp, "pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 NULL 1" + REST);
@@ -332,19 +336,19 @@ TEST(Extremes, DeepOverlapBreakReformUnequalWall)
       auto *lmp = open_lammps();
       const std::string law = "sinter 1000 5 10000 500 0.2 " + num(psi) + " 1 1 " + num(n) +
           " damping velocity tangential linear_history 500 0.5 0.3 rolling sds 500 5 0.1";
-      cmds(lmp, {"units si", "atom_style sphere", "boundary m m m", "comm_modify vel yes",
-                 "region box block -4 6 -4 4 -3 5", "create_box 1 box",
-                 // deep overlap past the fully sintered limit
-                 "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.8 0 0",
-                 // a tiny sphere deep inside a large one (radius ratio 100)
-                 "create_atoms 1 single 3 0 0", "create_atoms 1 single 3.9 0 0",
-                 // on the wall
-                 "create_atoms 1 single -2 2 -1.9",
-                 "set atom 1*3 diameter 2.0", "set atom 4 diameter 0.02",
-                 "set atom 5 diameter 2.0", "set group all density 1.0",
-                 "velocity all set 0 0 0", "pair_style granular", "pair_coeff * * " + law,
-                 "fix w all wall/gran granular " + law + " zplane -3 NULL",
-                 "fix 1 all nve/sphere", "timestep 1e-4", "thermo 1000"});
+      cmds(lmp,
+           {"units si", "atom_style sphere", "boundary m m m", "comm_modify vel yes",
+            "region box block -4 6 -4 4 -3 5", "create_box 1 box",
+            // deep overlap past the fully sintered limit
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.8 0 0",
+            // a tiny sphere deep inside a large one (radius ratio 100)
+            "create_atoms 1 single 3 0 0", "create_atoms 1 single 3.9 0 0",
+            // on the wall
+            "create_atoms 1 single -2 2 -1.9", "set atom 1*3 diameter 2.0",
+            "set atom 4 diameter 0.02", "set atom 5 diameter 2.0", "set group all density 1.0",
+            "velocity all set 0 0 0", "pair_style granular", "pair_coeff * * " + law,
+            "fix w all wall/gran granular " + law + " zplane -3 NULL", "fix 1 all nve/sphere",
+            "timestep 1e-4", "thermo 1000"});
       cmd(lmp, "run 2000");
       // pull the deep pair apart (contact breaks) and push it back (re-forms)
       cmd(lmp, "velocity all set 0 0 0");

@@ -25,30 +25,30 @@ std::vector<std::string> packing(const std::string &newton, const std::string &p
         atoms.push_back("create_atoms 1 single " + num(1.95 * i) + " " + num(1.95 * j) + " " +
                         num(1.95 * k) + " units box");
   std::vector<std::string> lines = {"units si",
-          "atom_style sphere",
-          "newton " + newton,
-          "boundary p p f",
-          "processors " + procs,
-          "comm_modify vel yes",
-          "lattice sc 1.95",
-          "region box block 0 6 0 6 -0.5 2.9",
-          "create_box 1 box"};
+                                    "atom_style sphere",
+                                    "newton " + newton,
+                                    "boundary p p f",
+                                    "processors " + procs,
+                                    "comm_modify vel yes",
+                                    "lattice sc 1.95",
+                                    "region box block 0 6 0 6 -0.5 2.9",
+                                    "create_box 1 box"};
   lines.insert(lines.end(), atoms.begin(), atoms.end());
   const std::vector<std::string> rest = {
-          "set type 1 diameter 2.0",
-          "set type 1 density 0.2387",
-          "displace_atoms all random 0.05 0.05 0.05 8271 units box",
-          "pair_style granular",
-          "pair_coeff * * sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity tangential "
-          "linear_history 40 0.5 0.5",
-          "fix wall all wall/gran granular sinter 100 10 1000 50 0.3 1 1 20 1 damping velocity "
-          "tangential linear_history 40 0.5 0.5 zplane -0.95 7.5",
-          "fix 1 all nve/sphere",
-          "timestep 0.005",
-          "neighbor 0.3 bin",
-          "compute neck all neck/radius",
-          "thermo_style custom step c_neck[*]",
-          "thermo 100"};
+      "set type 1 diameter 2.0",
+      "set type 1 density 0.2387",
+      "displace_atoms all random 0.05 0.05 0.05 8271 units box",
+      "pair_style granular",
+      "pair_coeff * * sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity tangential "
+      "linear_history 40 0.5 0.5",
+      "fix wall all wall/gran granular sinter 100 10 1000 50 0.3 1 1 20 1 damping velocity "
+      "tangential linear_history 40 0.5 0.5 zplane -0.95 7.5",
+      "fix 1 all nve/sphere",
+      "timestep 0.005",
+      "neighbor 0.3 bin",
+      "compute neck all neck/radius",
+      "thermo_style custom step c_neck[*]",
+      "thermo 100"};
   lines.insert(lines.end(), rest.begin(), rest.end());
   return lines;
 }
@@ -118,16 +118,18 @@ TEST(Parallel, PeriodicImagesCountedOnce)
       for (int natoms : {2, 1}) {
         const double L = 1.95 * natoms;
         auto *lmp = open_lammps(comm);
-        cmds(lmp, {"units si", "atom_style sphere", "newton " + std::string(newton),
-                   "boundary p f f", "processors " + procs, "comm_modify vel yes",
-                   "region box block 0 " + num(L) + " -3 3 -3 3", "create_box 1 box",
-                   "create_atoms 1 single 0.4 0 0"});
+        cmds(lmp,
+             {"units si", "atom_style sphere", "newton " + std::string(newton), "boundary p f f",
+              "processors " + procs, "comm_modify vel yes",
+              "region box block 0 " + num(L) + " -3 3 -3 3", "create_box 1 box",
+              "create_atoms 1 single 0.4 0 0"});
         if (natoms == 2) cmd(lmp, "create_atoms 1 single 2.35 0 0");
-        cmds(lmp, {"set type 1 diameter 2.0", "set type 1 density 0.2387", "pair_style granular",
-                   "pair_coeff * * sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity "
-                   "tangential linear_history 40 0.5 0.5",
-                   "fix 1 all nve/sphere", "timestep 0.005", "compute neck all neck/radius",
-                   "thermo_style custom step c_neck[*]", "run 0"});
+        cmds(lmp,
+             {"set type 1 diameter 2.0", "set type 1 density 0.2387", "pair_style granular",
+              "pair_coeff * * sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity "
+              "tangential linear_history 40 0.5 0.5",
+              "fix 1 all nve/sphere", "timestep 0.005", "compute neck all neck/radius",
+              "thermo_style custom step c_neck[*]", "run 0"});
         const double expected_neck = lens_radius(1.0, 1.0, 1.95);
         EXPECT_EQ(eval(lmp, "c_neck[3]"), natoms) << newton << " " << nranks << " ranks";
         EXPECT_NEAR(eval(lmp, "c_neck[1]"), expected_neck, 1e-12);

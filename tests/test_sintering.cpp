@@ -21,7 +21,7 @@ namespace {
 
 struct Params {
   double k1 = 100.0, kcrit = 1000.0, kc = 50.0, phi = 0.5, psi = 1.0, fa = 1.0;
-  double eta = 5.0;         // normal damping gamma (pair)
+  double eta = 5.0;    // normal damping gamma (pair)
   double dt = 0.005;
   double stiffness_scale = 1.0;    // 4 halves the collision time
 };
@@ -44,17 +44,30 @@ std::vector<Sample> free_pair(const Params &s, double tau_s, double n, double t_
   const double sc = s.stiffness_scale;
   const double delta0 = s.fa / (s.k1 * sc);
   auto *lmp = open_lammps();
-  cmds(lmp, {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
-             "region box block -4 6 -4 4 -4 4", "create_box 1 box", "create_atoms 1 single 0 0 0",
-             "create_atoms 1 single " + num(2.0 - delta0) + " 0 0", "set type 1 diameter 2.0",
-             "set type 1 density " + num(3.0 / (4.0 * M_PI)), "velocity all set 0 0 0",
-             "pair_style granular",
-             "pair_coeff * * " + sinter_model(s.k1 * sc, s.eta * std::sqrt(sc), s.kcrit * sc,
-                                              s.kc * sc, s.phi, s.psi, s.fa, num(tau_s), n),
-             "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep " + num(s.dt / std::sqrt(sc)),
-             "compute pl all pair/local p13 p14 p15", "compute pr all reduce max c_pl[1] c_pl[3] inputs local",
-             "compute neck all neck/radius", "thermo_style custom step c_pr[1] c_pr[2] c_neck",
-             "thermo 1000000000"});
+  cmds(lmp,
+       {"units si",
+        "atom_style sphere",
+        "boundary f f f",
+        "comm_modify vel yes",
+        "region box block -4 6 -4 4 -4 4",
+        "create_box 1 box",
+        "create_atoms 1 single 0 0 0",
+        "create_atoms 1 single " + num(2.0 - delta0) + " 0 0",
+        "set type 1 diameter 2.0",
+        "set type 1 density " + num(3.0 / (4.0 * M_PI)),
+        "velocity all set 0 0 0",
+        "pair_style granular",
+        "pair_coeff * * " +
+            sinter_model(s.k1 * sc, s.eta * std::sqrt(sc), s.kcrit * sc, s.kc * sc, s.phi, s.psi,
+                         s.fa, num(tau_s), n),
+        "neighbor 0.5 bin",
+        "fix 1 all nve/sphere",
+        "timestep " + num(s.dt / std::sqrt(sc)),
+        "compute pl all pair/local p13 p14 p15",
+        "compute pr all reduce max c_pl[1] c_pl[3] inputs local",
+        "compute neck all neck/radius",
+        "thermo_style custom step c_pr[1] c_pr[2] c_neck",
+        "thermo 1000000000"});
   std::vector<Sample> out;
   const double dt = s.dt / std::sqrt(sc);
   const long nsteps = std::lround(t_end / dt);
@@ -133,33 +146,39 @@ TEST(Sintering, WallIsMirrorPlane)
   const double tau_s = 5000.0, n = 1.0, t_end = 0.1 * tau_s;
   const auto pair = free_pair(s, tau_s, n, t_end, 10);
 
-  auto *lmp = open_lammps();
-  const double delta0 = 0.5 * s.fa / s.k1;
-  cmds(lmp, {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
-             "region box block -4 4 -4 4 0 6", "create_box 1 box",
-             "create_atoms 1 single 0 0 " + num(1.0 - delta0), "set type 1 diameter 2.0",
-             "set type 1 density " + num(3.0 / (4.0 * M_PI)), "velocity all set 0 0 0",
-             "pair_style granular",
-             "pair_coeff * * " + sinter_model(s.k1, s.eta, s.kcrit, s.kc, s.phi, s.psi, s.fa,
-                                              num(tau_s), n),
-             "fix w all wall/gran granular " +
-                 sinter_model(s.k1, 2.0 * s.eta, s.kcrit, s.kc, s.phi, s.psi, s.fa, num(tau_s), n) +
-                 " zplane 0.0 NULL contacts",
-             "fix 1 all nve/sphere", "timestep " + num(s.dt),
-             "compute wr all reduce max f_w[9] f_w[11]",
-             "thermo_style custom step c_wr[1] c_wr[2]", "thermo 1000000000"});
-  const long chunk = std::lround(t_end / s.dt) / 10;
-  for (size_t k = 0; k < pair.size(); k++) {
-    cmd(lmp, "run " + std::to_string(chunk) + " post no");
-    const auto x = gather(lmp, "x", 3);
-    const double delta_wall = 1.0 - x[2];
-    const double delta_pair = 2.0 - (pair[k].x2 - pair[k].x1);
-    EXPECT_NEAR(delta_wall, 0.5 * delta_pair, 1e-6 * delta_pair) << "step chunk " << k;
-    EXPECT_NEAR(eval(lmp, "c_wr[1]"), 0.5 * pair[k].dp, 1e-6 * pair[k].dp);
-    // same neck radius as the pair: sphere meets plane at sqrt(2 r delta - delta^2)
-    EXPECT_NEAR(eval(lmp, "c_wr[2]"), pair[k].neck_pair, 1e-6 * pair[k].neck_pair);
+  for (const char *style : {"wall/gran", "wall/gran/region"}) {
+    auto *lmp = open_lammps();
+    const double delta0 = 0.5 * s.fa / s.k1;
+    const std::string wall = std::string(style) == "wall/gran" ? " zplane 0.0 NULL contacts"
+                                                               : " region floor contacts";
+    cmds(lmp,
+         {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
+          "region box block -4 4 -4 4 0 6", "create_box 1 box",
+          "create_atoms 1 single 0 0 " + num(1.0 - delta0), "set type 1 diameter 2.0",
+          "set type 1 density " + num(3.0 / (4.0 * M_PI)), "velocity all set 0 0 0",
+          "pair_style granular",
+          "pair_coeff * * " +
+              sinter_model(s.k1, s.eta, s.kcrit, s.kc, s.phi, s.psi, s.fa, num(tau_s), n),
+          "region floor plane 0 0 0 0 0 1 side in",
+          "fix w all " + std::string(style) + " granular " +
+              sinter_model(s.k1, 2.0 * s.eta, s.kcrit, s.kc, s.phi, s.psi, s.fa, num(tau_s), n) +
+              wall,
+          "fix 1 all nve/sphere", "timestep " + num(s.dt),
+          "compute wr all reduce max f_w[9] f_w[11]", "thermo_style custom step c_wr[1] c_wr[2]",
+          "thermo 1000000000"});
+    const long chunk = std::lround(t_end / s.dt) / 10;
+    for (size_t k = 0; k < pair.size(); k++) {
+      cmd(lmp, "run " + std::to_string(chunk) + " post no");
+      const auto x = gather(lmp, "x", 3);
+      const double delta_wall = 1.0 - x[2];
+      const double delta_pair = 2.0 - (pair[k].x2 - pair[k].x1);
+      EXPECT_NEAR(delta_wall, 0.5 * delta_pair, 1e-6 * delta_pair) << style << " chunk " << k;
+      EXPECT_NEAR(eval(lmp, "c_wr[1]"), 0.5 * pair[k].dp, 1e-6 * pair[k].dp);
+      // same neck radius as the pair: sphere meets plane at sqrt(2 r delta - delta^2)
+      EXPECT_NEAR(eval(lmp, "c_wr[2]"), pair[k].neck_pair, 1e-6 * pair[k].neck_pair);
+    }
+    delete lmp;
   }
-  delete lmp;
 }
 
 }    // namespace
