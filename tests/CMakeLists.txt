@@ -30,3 +30,9 @@ foreach(_ex two-particle)
       bash ${PROJECT_SOURCE_DIR}/examples/${_ex}/run.sh $<TARGET_FILE:lmp>
       ${CMAKE_CURRENT_BINARY_DIR}/example_${_ex} ${SINTER_PYTHON})
 endforeach()
+
+# the LAMMPS tree the build was pointed at is only read: the staging patches
+# must be in the staged copy and not in the source tree
+add_test(NAME lammps_tree_untouched
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${LAMMPS_SOURCE_DIR} -DSTAGE=${LAMMPS_STAGE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tree_untouched.cmake)

@@ -335,7 +335,7 @@ TEST(Extremes, DeepOverlapBreakReformUnequalWall)
     for (double n : {1.0, 3.0, 2.5}) {
       auto *lmp = open_lammps();
       const std::string law = "sinter 1000 5 10000 500 0.2 " + num(psi) + " 1 1 " + num(n) +
-          " damping velocity tangential linear_history 500 0.5 0.3 rolling sds 500 5 0.1";
+          " damping velocity tangential linear_history 500 0.5 0.3 rolling sds 500 5 0.1 twisting marshall";
       cmds(lmp,
            {"units si", "atom_style sphere", "boundary m m m", "comm_modify vel yes",
             "region box block -4 6 -4 4 -3 5", "create_box 1 box",
