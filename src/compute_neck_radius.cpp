@@ -94,6 +94,7 @@ void ComputeNeckRadius::compute_vector()
   const int newton_pair = force->newton_pair;
   const int size_history = pair->get_size_history();
   double **firstvalue = fix_history ? fix_history->firstvalue : nullptr;
+  const double *special_lj = force->special_lj;
 
   double sums[NSUMS] = {0.0, 0.0, 0.0, 0.0};
 
@@ -105,6 +106,7 @@ void ComputeNeckRadius::compute_vector()
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
+      if (special_lj[sbmask(jlist[jj])] == 0.0) continue;    // excluded, as in the pair
 
       // a pair with a ghost atom is in the lists of two ranks when newton is off
       if (newton_pair == 0 && j >= nlocal) {

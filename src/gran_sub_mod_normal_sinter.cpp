@@ -23,6 +23,7 @@
 
 #include "gran_sub_mod_normal_sinter.h"
 
+#include "comm.h"
 #include "error.h"
 #include "granular_model.h"
 #include "math_const.h"
@@ -49,7 +50,7 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   cohesive_flag = 1;
   size_history = 2;
   nsvector = 3;
-  dt_checked = 0;
+  dt_warned = 0.0;
   Fep = 0.0;
 
   // delta_p and k are scalars: kept as they are when the owner of a pair flips
@@ -318,7 +319,13 @@ double GranSubModNormalSinter::calculate_forces()
   // the force of this step uses delta_p; sintering moves it on for the next
   double delta_p_next = delta_p;
   if (gm->history_update) {
-    if (!dt_checked) check_timestep(gm->meff, scale);
+    // every contact is checked until one is too stiff for the time step:
+    // (STEPS dt)^2 > t_c^2 = pi^2 m_eff / (scale kcrit)
+    if (gm->dt != dt_warned) {
+      const double ndt = STEPS_PER_COLLISION * gm->dt;
+      if (ndt * ndt * scale * kcrit > MathConst::MY_PI * MathConst::MY_PI * gm->meff)
+        warn_timestep(gm->meff, scale);
+    }
     if (tau_s > 0.0) delta_p_next = sinter_step(delta_p, rp, Fep, gm->dt);
     history[0] = delta_p_next / scale;
     history[1] = stiffness(delta_p_next, rp);
@@ -345,20 +352,23 @@ void GranSubModNormalSinter::set_fncrit()
 }
 
 /* ----------------------------------------------------------------------
-   warn once if the stiffest contact (kcrit) gets fewer than 10 steps per
-   collision time t_c = pi sqrt(m_eff / k); a wall contact has stiffness 2 k
+   warn (once per time step value) when a contact at kcrit gets fewer than
+   10 steps per collision time t_c = pi sqrt(m_eff / k); a wall contact has
+   stiffness 2 k. Ranks other than 0 have no screen: they use stderr.
 ------------------------------------------------------------------------- */
 
-void GranSubModNormalSinter::check_timestep(double meff, double scale)
+void GranSubModNormalSinter::warn_timestep(double meff, double scale)
 {
-  dt_checked = 1;
-  if (!(meff > 0.0)) return;
+  dt_warned = gm->dt;
   const double tc = MathConst::MY_PI * sqrt(meff / (scale * kcrit));
-  if (gm->dt * STEPS_PER_COLLISION > tc)
-    error->warning(FLERR,
-                   "Timestep {:.6g} too large for sinter normal model: collision time at kcrit "
-                   "is {:.6g}, resolved by fewer than {} steps",
-                   gm->dt, tc, STEPS_PER_COLLISION);
+  const std::string mesg = fmt::format(
+      "Timestep {:.6g} too large for sinter normal model: collision time at kcrit is {:.6g} "
+      "(m_eff = {:.6g}), resolved by fewer than {} steps",
+      gm->dt, tc, meff, STEPS_PER_COLLISION);
+  if (comm->me == 0)
+    error->warning(FLERR, mesg);
+  else
+    fmt::print(stderr, "WARNING on rank {}: {}\n", comm->me, mesg);
 }
 
 /* ----------------------------------------------------------------------

@@ -52,11 +52,12 @@ namespace Granular_NS {
    protected:
     double k1, kcrit, kc, phi, psi, fa, tau_s, n;    // coefficients
     double dk, invn, phin, Fep;
-    int psi_case, n_case, dt_checked;
+    int psi_case, n_case;
+    double dt_warned;    // time step of the last warning (0: none yet)
 
     double loading_plastic_overlap(double delta, double dpc) const;
     double cohesive_plastic_overlap(double delta, double dpc, double delta_p) const;
-    void check_timestep(double, double);
+    void warn_timestep(double, double);
   };
 
 }    // namespace Granular_NS

@@ -161,8 +161,20 @@ TEST(ErrorsMore, TimestepWarning)
   lmp->screen = stdout;
   cmd(lmp, "run 2");
   lmp->screen = nullptr;
-  const std::string out = ::testing::internal::GetCapturedStdout();
+  std::string out = ::testing::internal::GetCapturedStdout();
   EXPECT_NE(out.find("too large for sinter normal model"), std::string::npos) << out;
+  // a small enough time step is quiet; a new too large one warns again
+  for (const char *dt : {"1e-3", "0.02"}) {
+    cmd(lmp, std::string("timestep ") + dt);
+    ::testing::internal::CaptureStdout();
+    lmp->screen = stdout;
+    cmd(lmp, "run 2");
+    lmp->screen = nullptr;
+    out = ::testing::internal::GetCapturedStdout();
+    EXPECT_EQ(out.find("too large for sinter normal model") != std::string::npos,
+              std::string(dt) == "0.02")
+        << dt << ": " << out;
+  }
   delete lmp;
 }
 
@@ -264,6 +276,42 @@ TEST(StopSintering, PairCoeffWithNullTauKeepsHistory)
   delete lmp;
 }
 
+// walls: a re-issued fix starts with fresh history, so sintering of wall
+// contacts is switched off through a restart file (doc/gran_sub_mod_sinter.rst)
+TEST(StopSintering, WallThroughRestartKeepsHistory)
+{
+  const std::string file = "sinter_stop_wall.restart";
+  const std::string law = "sinter 1000 10 10000 500 0.2 1 1 {} 1" + REST;
+  auto wall_fix = [&](const std::string &tau) {
+    std::string l = law;
+    l.replace(l.find("{}"), 2, tau);
+    return "fix w all wall/gran granular " + l + " zplane -3 NULL contacts";
+  };
+  auto *lmp = open_lammps();
+  cmds(lmp,
+       {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
+        "region box block -3 3 -3 3 -3 3", "create_box 1 box", "create_atoms 1 single 0 0 -2.0005",
+        "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
+        "pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 1000 1" + REST, wall_fix("1000"),
+        "fix 1 all nve/sphere", "timestep 1e-3", "compute wr all reduce max f_w[9] f_w[1]",
+        "thermo_style custom step c_wr[1] c_wr[2]", "thermo 100", "run 2000"});
+  // wall delta_p is half the mirror pair's: r_p t / tau_s / 2 with r_p = 1
+  const double dp = eval(lmp, "c_wr[1]");
+  EXPECT_NEAR(dp, 0.5 * 2.0 / 1000.0, 0.01 * 0.5 * 2.0 / 1000.0);
+  cmd(lmp, "write_restart " + file);
+  delete lmp;
+
+  lmp = open_lammps();
+  cmds(lmp,
+       {"read_restart " + file, "pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 NULL 1" + REST,
+        wall_fix("NULL"), "fix 1 all nve/sphere", "compute wr all reduce max f_w[9] f_w[1]",
+        "thermo_style custom step c_wr[1] c_wr[2]", "thermo 100", "run 2000"});
+  EXPECT_EQ(eval(lmp, "c_wr[2]"), 1.0);    // still in contact
+  EXPECT_NEAR(eval(lmp, "c_wr[1]"), dp, 1e-12);
+  delete lmp;
+  std::remove(file.c_str());
+}
+
 // ---------------------------------------------------------------------------
 // newton on and off give the same trajectory
 
@@ -335,7 +383,8 @@ TEST(Extremes, DeepOverlapBreakReformUnequalWall)
     for (double n : {1.0, 3.0, 2.5}) {
       auto *lmp = open_lammps();
       const std::string law = "sinter 1000 5 10000 500 0.2 " + num(psi) + " 1 1 " + num(n) +
-          " damping velocity tangential linear_history 500 0.5 0.3 rolling sds 500 5 0.1 twisting marshall";
+          " damping velocity tangential linear_history 500 0.5 0.3 rolling sds 500 5 0.1 twisting "
+          "marshall";
       cmds(lmp,
            {"units si", "atom_style sphere", "boundary m m m", "comm_modify vel yes",
             "region box block -4 6 -4 4 -3 5", "create_box 1 box",
