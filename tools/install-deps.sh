@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Install what the build, the tests and the tools need, from Debian's archive:
 # compilers and CMake, Open MPI, FFTW3, GoogleTest, Python 3 with numpy and
-# matplotlib, and xz/apt for fetching the LAMMPS source. Idempotent; as root.
+# matplotlib, and xz/dpkg-dev for fetching the LAMMPS source with apt. Idempotent; as root.
 set -euo pipefail
-pkgs=(build-essential cmake git ca-certificates xz-utils
+pkgs=(build-essential cmake git ca-certificates xz-utils dpkg-dev
   libopenmpi-dev openmpi-bin libfftw3-dev libgtest-dev
   libpng-dev libjpeg-dev zlib1g-dev
   python3 python3-numpy python3-matplotlib)
