@@ -12,6 +12,10 @@ foreach(_t contact_law sintering lammps_integration parallel)
   target_include_directories(test_${_t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 
+# the restart test runs build/lmp as users do
+target_compile_definitions(test_lammps_integration PRIVATE LMP_BINARY="$<TARGET_FILE:lmp>")
+add_dependencies(test_lammps_integration lmp)
+
 add_test(NAME contact_law COMMAND test_contact_law)
 add_test(NAME sintering COMMAND test_sintering)
 add_test(NAME lammps_integration COMMAND test_lammps_integration

@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -339,31 +341,59 @@ TEST(Consistency, NewtonOnOff)
 // ---------------------------------------------------------------------------
 // a run continued from write_restart / read_restart matches the continuous one
 
+// Both runs are separate lmp processes, as users run them: LAMMPS 4 Jul 2026
+// names the pair's history fix after a process-wide pair instance counter, so
+// a restart file written and read by two instances in one process (library
+// use) does not hand the contact history over.
+struct RunOutput {
+  std::vector<double> x;
+  double neck, contacts, dp;
+};
+
+RunOutput run_lmp(const std::string &name, const std::vector<std::string> &lines)
+{
+  const std::string input = name + ".in", dump = name + ".dump", vals = name + ".vals";
+  {
+    std::ofstream in(input);
+    for (const auto &l : lines) in << l << "\n";
+    in << "write_dump all custom " << dump << " id x y z modify sort id format float %.17g\n";
+    in << "print \"$(c_neck[1]:%.17g) $(c_neck[3]:%.17g) $(c_neck[4]:%.17g)\" file " << vals
+       << "\n";
+  }
+  const std::string command = std::string(LMP_BINARY) + " -in " + input + " -log none -screen none";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  RunOutput out{};
+  std::ifstream v(vals);
+  v >> out.neck >> out.contacts >> out.dp;
+  std::ifstream d(dump);
+  std::string line;
+  for (int k = 0; k < 9 && std::getline(d, line); k++) {}    // dump header
+  double id, xyz[3];
+  while (d >> id >> xyz[0] >> xyz[1] >> xyz[2]) out.x.insert(out.x.end(), xyz, xyz + 3);
+  for (const auto &f : {input, dump, vals}) std::remove(f.c_str());
+  return out;
+}
+
 TEST(Restart, MatchesContinuousRun)
 {
   const std::string file = "sinter_restart_test.restart";
-  auto *lmp = open_lammps();
-  cmds(lmp, packing("on"));
-  cmd(lmp, "run 500");
-  cmd(lmp, "write_restart " + file);
-  cmd(lmp, "run 500");
-  const auto x_cont = gather(lmp, "x", 3);
-  const double neck_cont = eval(lmp, "c_neck[1]"), dp_cont = eval(lmp, "c_neck[4]");
-  const double contacts_cont = eval(lmp, "c_neck[3]");
-  delete lmp;
+  auto p = packing("on");
+  auto continuous = p;
+  continuous.insert(continuous.end(), {"run 500", "write_restart " + file, "run 500"});
+  const auto cont = run_lmp("restart_continuous", continuous);
 
   // the restarted script re-defines what a restart file does not hold (fixes,
   // computes, neighbor settings), but neither pair_style nor its coefficients
-  lmp = open_lammps();
-  const auto p = packing("on");
-  cmds(lmp, {"read_restart " + file, p[14], p[15], p[17], p[18], p[19], p[20]});
-  cmd(lmp, "run 500");
-  const auto x_rest = gather(lmp, "x", 3);
-  EXPECT_EQ(eval(lmp, "c_neck[3]"), contacts_cont);
-  EXPECT_NEAR(eval(lmp, "c_neck[1]"), neck_cont, 1e-10 * neck_cont);
-  EXPECT_NEAR(eval(lmp, "c_neck[4]"), dp_cont, 1e-10 * dp_cont);
-  EXPECT_LT(max_distance(x_cont, x_rest, PERIODIC), 1e-10);
-  delete lmp;
+  const auto rest =
+      run_lmp("restart_continued",
+              {"read_restart " + file, p[14], p[15], p[17], p[18], p[19], p[20], "run 500"});
+  ASSERT_EQ(cont.x.size(), 3u * 100u);    // 5 x 5 x 4 lattice sites
+  ASSERT_EQ(rest.x.size(), cont.x.size());
+  EXPECT_GT(cont.contacts, 200.0);
+  EXPECT_EQ(rest.contacts, cont.contacts);
+  EXPECT_NEAR(rest.neck, cont.neck, 1e-10 * cont.neck);
+  EXPECT_NEAR(rest.dp, cont.dp, 1e-10 * cont.dp);
+  EXPECT_LT(max_distance(cont.x, rest.x, PERIODIC), 1e-10);
   std::remove(file.c_str());
 }
 
