@@ -41,6 +41,32 @@ static constexpr double STEPS_PER_COLLISION = 10.0;
 
 enum { PSI_ZERO, PSI_ONE, PSI_HALF, PSI_GENERAL };
 
+/* ----------------------------------------------------------------------
+   root of a decreasing function in [lo, hi] (f(lo) > 0 >= f(hi)) to machine
+   precision: Newton steps from hi, bisection when a step leaves the bracket.
+   f(x, df) returns f(x) and sets df = f'(x).
+------------------------------------------------------------------------- */
+
+template <class F> static double bracketed_newton(F f, double lo, double hi)
+{
+  double x = hi;
+  for (int it = 0; it < MAX_ITER; it++) {
+    double df;
+    const double fx = f(x, df);
+    if (fx > 0.0)
+      lo = x;
+    else
+      hi = x;
+    double next = x - fx / df;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const bool done = fabs(next - x) <= 4.0 * DBL_EPSILON * next ||
+        hi - lo <= 4.0 * DBL_EPSILON * hi;
+    x = next;
+    if (done) break;
+  }
+  return x;
+}
+
 /* ---------------------------------------------------------------------- */
 
 GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
@@ -177,23 +203,13 @@ double GranSubModNormalSinter::loading_plastic_overlap(double delta, double dpc)
     if (xi_m >= hi || dk * (D - xi_m) - k1 * pow(xi_m, e) <= 0.0) return 0.0;
     lo = xi_m;
   }
-  double xi = hi;
-  for (int it = 0; it < MAX_ITER; it++) {
-    const double p = (xi > 0.0) ? pow(xi, e) : 0.0;
-    const double g = dk * (D - xi) - k1 * p;
-    if (g > 0.0)
-      lo = xi;
-    else
-      hi = xi;
-    const double dg = -dk - ((xi > 0.0) ? k1 * e * p / xi : 0.0);
-    double next = xi - g / dg;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (fabs(next - xi) <= 4.0 * DBL_EPSILON * next || hi - lo <= 4.0 * DBL_EPSILON * hi) {
-      xi = next;
-      break;
-    }
-    xi = next;
-  }
+  const double xi = bracketed_newton(
+      [&](double x, double &dg) {
+        const double p = (x > 0.0) ? pow(x, e) : 0.0;
+        dg = -dk - ((x > 0.0) ? k1 * e * p / x : 0.0);
+        return dk * (D - x) - k1 * p;
+      },
+      lo, hi);
   return xi * dpc;
 }
 
@@ -216,27 +232,14 @@ double GranSubModNormalSinter::cohesive_plastic_overlap(double delta, double dpc
     return (b >= 0.0) ? (b + sq) / (2.0 * a) : 2.0 * c / (sq - b);
   }
 
-  double lo = delta, hi = delta_p;
-  double dp = hi;
-  for (int it = 0; it < MAX_ITER; it++) {
-    const double xi = dp / dpc;
-    const double p = pow(xi, psi);
-    const double k = k1 + dk * p;
-    const double h = k * (delta - dp) + kc * delta;
-    if (h > 0.0)
-      lo = dp;
-    else
-      hi = dp;
-    const double dh = dk * psi * p / dp * (delta - dp) - k;
-    double next = dp - h / dh;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (fabs(next - dp) <= 4.0 * DBL_EPSILON * next || hi - lo <= 4.0 * DBL_EPSILON * hi) {
-      dp = next;
-      break;
-    }
-    dp = next;
-  }
-  return dp;
+  return bracketed_newton(
+      [&](double dp, double &dh) {
+        const double p = pow(dp / dpc, psi);
+        const double k = k1 + dk * p;
+        dh = dk * psi * p / dp * (delta - dp) - k;
+        return k * (delta - dp) + kc * delta;
+      },
+      delta, delta_p);
 }
 
 /* ----------------------------------------------------------------------

@@ -80,6 +80,54 @@ inline std::string num(double v)
   return buf;
 }
 
+// A small packing of overlapping spheres (radius 1, mass 1) on an sc lattice
+// of spacing 1.95, displaced at random, on a base wall and periodic in x and
+// y, sintering quickly (tau_s = 20) so that every branch of the law is
+// visited. Atoms are created one by one: their IDs do not depend on the
+// number of ranks. `system` builds it; `dynamics` holds what a restart file
+// does not (fixes, computes, neighbor and thermo settings).
+struct Packing {
+  std::vector<std::string> system, dynamics;
+  double period;    // box length in x and y
+};
+
+inline Packing packing(const std::string &newton, const std::string &procs, int nxy, int nz)
+{
+  Packing p;
+  p.period = 1.95 * nxy;
+  p.system = {"units si",
+              "atom_style sphere",
+              "newton " + newton,
+              "boundary p p f",
+              "processors " + procs,
+              "comm_modify vel yes",
+              "region box block 0 " + num(p.period) + " 0 " + num(p.period) + " -0.975 " +
+                  num(1.95 * nz + 1.0),
+              "create_box 1 box"};
+  for (int k = 0; k < nz; k++)
+    for (int j = 0; j < nxy; j++)
+      for (int i = 0; i < nxy; i++)
+        p.system.push_back("create_atoms 1 single " + num(1.95 * i) + " " + num(1.95 * j) + " " +
+                           num(1.95 * k) + " units box");
+  const std::string law = "sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity tangential "
+                          "linear_history 40 0.5 0.5";
+  const std::string wall_law = "sinter 100 10 1000 50 0.3 1 1 20 1 damping velocity tangential "
+                               "linear_history 40 0.5 0.5";
+  p.system.insert(p.system.end(),
+                  {"set type 1 diameter 2.0", "set type 1 density 0.2387",
+                   "displace_atoms all random 0.05 0.05 0.05 8271 units box", "pair_style granular",
+                   "pair_coeff * * " + law});
+  p.dynamics = {"fix wall all wall/gran granular " + wall_law + " zplane -0.95 " +
+                    num(1.95 * nz + 0.9),
+                "fix 1 all nve/sphere",
+                "timestep 0.005",
+                "neighbor 0.3 bin",
+                "compute neck all neck/radius",
+                "thermo_style custom step c_neck[*]",
+                "thermo 100"};
+  return p;
+}
+
 // the contact model words of the tests: sinter with the given coefficients,
 // velocity damping, no tangential force
 inline std::string sinter_model(double k1, double eta, double kcrit, double kc, double phi,

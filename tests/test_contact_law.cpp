@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 using namespace sinter_test;
@@ -146,9 +147,13 @@ TEST_P(ContactLaw, ForceFollowsPiecewiseLaw)
   delete lmp;
 }
 
-INSTANTIATE_TEST_SUITE_P(Psi, ContactLaw, ::testing::Values(1.0, 0.5, 0.0),
+// psi = 1, 1/2, 0 have closed forms in the model; 0.7 and 2 take its Newton
+// iterations (psi > 1: loading stays elastic until the virgin-line root appears)
+INSTANTIATE_TEST_SUITE_P(Psi, ContactLaw, ::testing::Values(1.0, 0.5, 0.0, 0.7, 2.0),
                          [](const ::testing::TestParamInfo<double> &p) {
-                           return p.param == 1.0 ? "linear" : (p.param == 0.5 ? "half" : "zero");
+                           std::string name = "psi_" + std::to_string(p.param);
+                           std::replace(name.begin(), name.end(), '.', '_');
+                           return name;
                          });
 
 }    // namespace

@@ -37,36 +37,34 @@ std::vector<std::string> two_atoms()
           "pair_style granular"};
 }
 
-// a small packing of overlapping spheres on a base wall, periodic in x and y,
-// sintering quickly so that every branch of the law is visited
-std::vector<std::string> packing(const std::string &newton)
+// the serial tests' packing: 5 x 5 x 4 spheres
+Packing serial_packing(const std::string &newton)
 {
-  return {"units si",
-          "atom_style sphere",
-          "newton " + newton,
-          "boundary p p f",
-          "comm_modify vel yes",
-          "lattice sc 1.95",
-          "region box block 0 5 0 5 -0.5 3.9",
-          "create_box 1 box",
-          "create_atoms 1 box",
-          "set type 1 diameter 2.0",
-          "set type 1 density 0.2387",
-          "displace_atoms all random 0.05 0.05 0.05 8271 units box",
-          "pair_style granular",
-          "pair_coeff * * sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity tangential "
-          "linear_history 40 0.5 0.5",
-          "fix wall all wall/gran granular sinter 100 10 1000 50 0.3 1 1 20 1 damping velocity "
-          "tangential linear_history 40 0.5 0.5 zplane -0.95 7.5",
-          "fix 1 all nve/sphere",
-          "timestep 0.005",
-          "neighbor 0.3 bin",
-          "compute neck all neck/radius",
-          "thermo_style custom step c_neck[1] c_neck[3] c_neck[4]",
-          "thermo 100"};
+  return packing(newton, "1 1 1", 5, 4);
 }
 
 const double PERIODIC[3] = {5 * 1.95, 5 * 1.95, 0.0};    // the packing's periodic box
+
+// the LAMMPS error message of a command ("" if it succeeded)
+std::string error_of(LAMMPS_NS::LAMMPS *lmp, const std::string &command)
+{
+  try {
+    cmd(lmp, command);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
+// the screen output of a command
+std::string screen_of(LAMMPS_NS::LAMMPS *lmp, const std::string &command)
+{
+  ::testing::internal::CaptureStdout();
+  lmp->screen = stdout;
+  cmd(lmp, command);
+  lmp->screen = nullptr;
+  return ::testing::internal::GetCapturedStdout();
+}
 
 // ---------------------------------------------------------------------------
 // bad input ends in an ERROR naming the problem
@@ -81,12 +79,8 @@ TEST_P(Errors, PairCoeff)
 {
   auto *lmp = open_lammps();
   cmds(lmp, two_atoms());
-  try {
-    cmd(lmp, "pair_coeff * * sinter " + GetParam().coeffs + REST);
-    FAIL() << "no error for " << GetParam().coeffs;
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
-  }
+  const std::string err = error_of(lmp, "pair_coeff * * sinter " + GetParam().coeffs + REST);
+  EXPECT_NE(err.find(GetParam().message), std::string::npos) << GetParam().coeffs << ": " << err;
   delete lmp;
 }
 
@@ -96,12 +90,9 @@ TEST_P(Errors, WallGran)
   auto *lmp = open_lammps();
   cmds(lmp, two_atoms());
   cmd(lmp, "pair_coeff * * sinter " + GOOD + REST);
-  try {
-    cmd(lmp, "fix w all wall/gran granular sinter " + GetParam().coeffs + REST + " zplane -3 NULL");
-    FAIL() << "no error for " << GetParam().coeffs;
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
-  }
+  const std::string err = error_of(
+      lmp, "fix w all wall/gran granular sinter " + GetParam().coeffs + REST + " zplane -3 NULL");
+  EXPECT_NE(err.find(GetParam().message), std::string::npos) << GetParam().coeffs << ": " << err;
   delete lmp;
 }
 
@@ -142,12 +133,8 @@ TEST(ErrorsMore, MixingDifferentExponents)
   cmd(lmp, "pair_coeff 1 1 sinter 1000 5 10000 500 0.2 1 1 100 1" + REST);
   cmd(lmp, "pair_coeff 2 2 sinter 1000 5 10000 500 0.2 1 1 100 3" + REST);
   cmd(lmp, "fix 1 all nve/sphere");
-  try {
-    cmd(lmp, "run 0");
-    FAIL() << "no error for mixing n = 1 with n = 3";
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    EXPECT_NE(std::string(e.what()).find("Cannot mix sinter"), std::string::npos) << e.what();
-  }
+  const std::string err = error_of(lmp, "run 0");
+  EXPECT_NE(err.find("Cannot mix sinter"), std::string::npos) << err;
   delete lmp;
 }
 
@@ -159,20 +146,12 @@ TEST(ErrorsMore, TimestepWarning)
   cmd(lmp, "fix 1 all nve/sphere");
   // m_eff = 2.09 kg, kcrit = 1e4 N/m: t_c = 0.045 s; dt = 0.01 gives 4.5 steps
   cmd(lmp, "timestep 0.01");
-  ::testing::internal::CaptureStdout();
-  lmp->screen = stdout;
-  cmd(lmp, "run 2");
-  lmp->screen = nullptr;
-  std::string out = ::testing::internal::GetCapturedStdout();
+  std::string out = screen_of(lmp, "run 2");
   EXPECT_NE(out.find("too large for sinter normal model"), std::string::npos) << out;
   // a small enough time step is quiet; a new too large one warns again
   for (const char *dt : {"1e-3", "0.02"}) {
     cmd(lmp, std::string("timestep ") + dt);
-    ::testing::internal::CaptureStdout();
-    lmp->screen = stdout;
-    cmd(lmp, "run 2");
-    lmp->screen = nullptr;
-    out = ::testing::internal::GetCapturedStdout();
+    out = screen_of(lmp, "run 2");
     EXPECT_EQ(out.find("too large for sinter normal model") != std::string::npos,
               std::string(dt) == "0.02")
         << dt << ": " << out;
@@ -187,12 +166,8 @@ TEST(ErrorsMore, NeckRadiusNeedsGranular)
        {"units si", "atom_style sphere", "region box block -3 5 -3 3 -3 3", "create_box 1 box",
         "create_atoms 1 single 0 0 0", "pair_style zero 3.0", "pair_coeff * *",
         "compute neck all neck/radius", "thermo_style custom step c_neck"});
-  try {
-    cmd(lmp, "run 0");
-    FAIL();
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    EXPECT_NE(std::string(e.what()).find("requires pair_style granular"), std::string::npos);
-  }
+  const std::string err = error_of(lmp, "run 0");
+  EXPECT_NE(err.find("requires pair_style granular"), std::string::npos) << err;
   EXPECT_THROW(cmd(lmp, "compute n2 all neck/radius extra"), LAMMPS_NS::LAMMPSException);
   delete lmp;
 }
@@ -324,7 +299,9 @@ TEST(Consistency, NewtonOnOff)
   int idx = 0;
   for (const char *newton : {"on", "off"}) {
     auto *lmp = open_lammps();
-    cmds(lmp, packing(newton));
+    const auto p = serial_packing(newton);
+    cmds(lmp, p.system);
+    cmds(lmp, p.dynamics);
     cmd(lmp, "run 1000");
     x[idx] = gather(lmp, "x", 3);
     neck[idx] = eval(lmp, "c_neck[1]");
@@ -377,16 +354,18 @@ RunOutput run_lmp(const std::string &name, const std::vector<std::string> &lines
 TEST(Restart, MatchesContinuousRun)
 {
   const std::string file = "sinter_restart_test.restart";
-  auto p = packing("on");
-  auto continuous = p;
+  const auto p = serial_packing("on");
+  auto continuous = p.system;
+  continuous.insert(continuous.end(), p.dynamics.begin(), p.dynamics.end());
   continuous.insert(continuous.end(), {"run 500", "write_restart " + file, "run 500"});
   const auto cont = run_lmp("restart_continuous", continuous);
 
   // the restarted script re-defines what a restart file does not hold (fixes,
   // computes, neighbor settings), but neither pair_style nor its coefficients
-  const auto rest =
-      run_lmp("restart_continued",
-              {"read_restart " + file, p[14], p[15], p[17], p[18], p[19], p[20], "run 500"});
+  auto continued = p.dynamics;
+  continued.insert(continued.begin(), "read_restart " + file);
+  continued.push_back("run 500");
+  const auto rest = run_lmp("restart_continued", continued);
   ASSERT_EQ(cont.x.size(), 3u * 100u);    // 5 x 5 x 4 lattice sites
   ASSERT_EQ(rest.x.size(), cont.x.size());
   EXPECT_GT(cont.contacts, 200.0);

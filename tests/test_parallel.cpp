@@ -15,44 +15,6 @@ using namespace sinter_test;
 
 namespace {
 
-std::vector<std::string> packing(const std::string &newton, const std::string &procs)
-{
-  // atoms one by one, so that atom IDs do not depend on the number of ranks
-  std::vector<std::string> atoms;
-  for (int k = 0; k < 3; k++)
-    for (int j = 0; j < 6; j++)
-      for (int i = 0; i < 6; i++)
-        atoms.push_back("create_atoms 1 single " + num(1.95 * i) + " " + num(1.95 * j) + " " +
-                        num(1.95 * k) + " units box");
-  std::vector<std::string> lines = {"units si",
-                                    "atom_style sphere",
-                                    "newton " + newton,
-                                    "boundary p p f",
-                                    "processors " + procs,
-                                    "comm_modify vel yes",
-                                    "lattice sc 1.95",
-                                    "region box block 0 6 0 6 -0.5 2.9",
-                                    "create_box 1 box"};
-  lines.insert(lines.end(), atoms.begin(), atoms.end());
-  const std::vector<std::string> rest = {
-      "set type 1 diameter 2.0",
-      "set type 1 density 0.2387",
-      "displace_atoms all random 0.05 0.05 0.05 8271 units box",
-      "pair_style granular",
-      "pair_coeff * * sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity tangential "
-      "linear_history 40 0.5 0.5",
-      "fix wall all wall/gran granular sinter 100 10 1000 50 0.3 1 1 20 1 damping velocity "
-      "tangential linear_history 40 0.5 0.5 zplane -0.95 7.5",
-      "fix 1 all nve/sphere",
-      "timestep 0.005",
-      "neighbor 0.3 bin",
-      "compute neck all neck/radius",
-      "thermo_style custom step c_neck[*]",
-      "thermo 100"};
-  lines.insert(lines.end(), rest.begin(), rest.end());
-  return lines;
-}
-
 struct Result {
   std::vector<double> x;
   double neck[5];
@@ -61,7 +23,9 @@ struct Result {
 Result run_packing(MPI_Comm comm, const std::string &newton, const std::string &procs)
 {
   auto *lmp = open_lammps(comm);
-  cmds(lmp, packing(newton, procs));
+  const auto p = packing(newton, procs, 6, 3);
+  cmds(lmp, p.system);
+  cmds(lmp, p.dynamics);
   cmd(lmp, "run 1000");
   Result r;
   r.x = gather(lmp, "x", 3);
