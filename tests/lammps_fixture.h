@@ -72,6 +72,14 @@ inline double lens_radius(double r1, double r2, double d)
   return std::sqrt(4.0 * d * d * r1 * r1 - t * t) / (2.0 * d);
 }
 
+// a measured figure, printed for the record (ctest --verbose shows it)
+inline void report(const std::string &what, double value)
+{
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) printf("[ measured ] %s: %.3e\n", what.c_str(), value);
+}
+
 // a number as LAMMPS input, exactly
 inline std::string num(double v)
 {

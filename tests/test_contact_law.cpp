@@ -140,6 +140,7 @@ TEST_P(ContactLaw, ForceFollowsPiecewiseLaw)
     ASSERT_LT(err, 1e-6) << "psi " << psi << " delta/dpc " << s << " force " << fn << " expected "
                          << fref;
   }
+  report("psi " + std::to_string(psi) + ": max relative force error", max_err);
   // the path went through all branches of Figure 1
   EXPECT_GT(nbranch_load, 10);
   EXPECT_GT(nbranch_coh, 10);

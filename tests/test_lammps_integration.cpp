@@ -312,6 +312,7 @@ TEST(Consistency, NewtonOnOff)
   EXPECT_GT(contacts[0], 100.0);
   EXPECT_EQ(contacts[0], contacts[1]);
   EXPECT_NEAR(neck[0], neck[1], 1e-10 * neck[0]);
+  report("newton on vs off: max position difference", max_distance(x[0], x[1], PERIODIC));
   EXPECT_LT(max_distance(x[0], x[1], PERIODIC), 1e-10);
 }
 
@@ -372,6 +373,8 @@ TEST(Restart, MatchesContinuousRun)
   EXPECT_EQ(rest.contacts, cont.contacts);
   EXPECT_NEAR(rest.neck, cont.neck, 1e-10 * cont.neck);
   EXPECT_NEAR(rest.dp, cont.dp, 1e-10 * cont.dp);
+  report("restarted vs continuous: max position difference",
+         max_distance(cont.x, rest.x, PERIODIC));
   EXPECT_LT(max_distance(cont.x, rest.x, PERIODIC), 1e-10);
   std::remove(file.c_str());
 }

@@ -59,6 +59,9 @@ TEST(Parallel, TwoRanksMatchOneRank)
   EXPECT_GT(on1.neck[3], 0.05);     // mean delta_p / r_p: sintered
   for (const Result *r : {&on2, &off2}) {
     const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
+    report(std::string(r == &on2 ? "2 ranks newton on" : "2 ranks newton off") +
+               " vs 1 rank: max position difference",
+           max_distance(r->x, on1.x, periodic));
     EXPECT_LT(max_distance(r->x, on1.x, periodic), 1e-10);
     EXPECT_EQ(r->neck[2], on1.neck[2]);
     for (int k : {0, 1, 3, 4}) EXPECT_NEAR(r->neck[k], on1.neck[k], 1e-10 * on1.neck[k]) << k;

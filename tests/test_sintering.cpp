@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -87,6 +88,9 @@ TEST(Sintering, ViscousPairFollowsFrenkel)
   Params s;
   const double tau_s = 5000.0, rp = 1.0;
   const auto samples = free_pair(s, tau_s, 1.0, 0.1 * tau_s, 20);
+  double dmax = 0.0;
+  for (const auto &p : samples) dmax = std::max(dmax, std::fabs(p.dp / (p.t / tau_s) - 1));
+  report("n = 1: max relative deviation of delta_p/r_p from t/tau_s", dmax);
   for (const auto &p : samples) {
     const double expected = p.t / tau_s;    // delta_p / r_p = t / tau_s
     EXPECT_NEAR(p.dp / rp, expected, 0.01 * expected) << "t = " << p.t;
@@ -110,6 +114,11 @@ TEST(Sintering, SurfacePairFollowsCubeRoot)
   const double tau_s = 1.0e6, rp = 1.0;
   const auto samples = free_pair(s, tau_s, 3.0, 1.0e-3 * tau_s, 20);
   int compared = 0;
+  double dmax = 0.0;
+  for (const auto &p : samples)
+    if (std::cbrt(p.t / tau_s) >= 0.05)
+      dmax = std::max(dmax, std::fabs(p.dp / std::cbrt(p.t / tau_s) - 1));
+  report("n = 3: max relative deviation of delta_p/r_p from (t/tau_s)^(1/3)", dmax);
   for (const auto &p : samples) {
     const double expected = std::cbrt(p.t / tau_s);
     if (expected < 0.05) continue;    // damping of the fast start (d delta/dt ~ delta^-2)
@@ -131,6 +140,10 @@ TEST(Sintering, IndependentOfCollisionTime)
     const auto sa = free_pair(a, tau_s, n, t_end, 10);
     const auto sb = free_pair(b, tau_s, n, t_end, 10);
     ASSERT_EQ(sa.size(), sb.size());
+    double dmax = 0.0;
+    for (size_t i = 2; i < sa.size(); i++)
+      dmax = std::max(dmax, std::fabs(sb[i].dp / sa[i].dp - 1));
+    report("n = " + num(n) + ": t_c halved, max relative change of delta_p", dmax);
     for (size_t i = 2; i < sa.size(); i++) {
       EXPECT_NEAR(sa[i].t, sb[i].t, 1e-9 * sa[i].t);
       EXPECT_NEAR(sb[i].dp, sa[i].dp, 2e-3 * sa[i].dp) << "n = " << n << " t = " << sa[i].t;
