@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The paper's sintered layer: deposit (once per seed), sinter, plot.
+# usage: run.sh [options]
+#   --lmp PATH       LAMMPS binary (default: build/lmp of this project)
+#   --out DIR        output folder (default: examples/layer/out)
+#   --np N           MPI ranks (default: 2)
+#   --n N            sintering exponent, 1 (tau_s = 666 s) or 3 (110 h) (default 1)
+#   --t-end T        simulated sintering time in s (default 180)
+#   --natoms N, --L L, --seed S   packing size, box edge (m), seed (default 2178, 60e-6, 4271)
+#   --name NAME      run name (default layer_n<N>); extra -var settings after --
+# Writes OUT/NAME.csv (time series), OUT/NAME.dump (trajectory), OUT/NAME.png
+# (picture), OUT/log.NAME and OUT/layer.png (x/r_p vs t with Frenkel curves).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+lmp=$top/build/lmp out=$here/out np=2 n=1 t_end=180 natoms=2178 L=60e-6 seed=4271 name=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --lmp) lmp=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --np) np=$2; shift 2 ;;
+    --n) n=$2; shift 2 ;;
+    --t-end) t_end=$2; shift 2 ;;
+    --natoms) natoms=$2; shift 2 ;;
+    --L) L=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
+    --name) name=$2; shift 2 ;;
+    --) shift; break ;;
+    *) echo "unknown option $1" >&2; exit 2 ;;
+  esac
+done
+name=${name:-layer_n$n}
+python=/usr/bin/python3
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+run() { if [ "$np" -gt 1 ]; then mpirun -np "$np" "$lmp" "$@"; else "$lmp" "$@"; fi; }
+
+mkdir -p "$out"
+cd "$out"
+restart=layer_${natoms}_${seed}.restart
+if [ ! -f "$restart" ]; then
+  echo "[layer] depositing $natoms particles (seed $seed) -> $out/$restart"
+  run -in "$here/in.deposit" -log log.deposit_${natoms}_${seed} -screen none \
+    -var potentials "$top/potentials" -var natoms "$natoms" -var L "$L" -var seed "$seed" \
+    -var restart "$restart"
+  grep "^deposited" log.deposit_${natoms}_${seed}
+fi
+echo "[layer] sintering n = $n for $t_end s on $np rank(s) -> $out/$name.csv (progress: thermo every 10 s)"
+start=$(date +%s)
+run -in "$here/in.sinter" -log log.$name -var potentials "$top/potentials" -var restart "$restart" \
+  -var n "$n" -var t_end "$t_end" -var name "$name" "$@" |
+  awk '/^ +Step/ {show = 1} show && /^ +[0-9]+ / {print; fflush()} /^Loop time/ {print; show = 0}'
+echo "[layer] $name: $(( $(date +%s) - start )) s wall time"
+"$python" "$top/tools/plot_layer.py" --out layer.png "$out"/layer_n*.csv

@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Figure 5 of the paper for the layer example: mean x/r_p against time for
+one or more layer runs (CSV of examples/layer/in.sinter), with Frenkel and
+modified Frenkel for tau_s = 666 s, and the layer thickness against time.
+Prints the ratio simulation / Frenkel at the report times.
+
+usage: plot_layer.py [--out layer.png] [--tau-s 666] [--times 20,60,120,180] CSV...
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import frenkel  # noqa: E402
+
+
+def read_csv(path):
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    return np.atleast_1d(data)
+
+
+def at(t, y, ti):
+    """y at time ti by linear interpolation, None outside the run."""
+    if ti < t[0] or ti > t[-1]:
+        return None
+    return float(np.interp(ti, t, y))
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("csv", nargs="+")
+    ap.add_argument("--out", default="layer.png")
+    ap.add_argument("--tau-s", type=float, default=666.0, help="tau_s of the Frenkel curves")
+    ap.add_argument("--times", default="20,60,120,180")
+    a = ap.parse_args(argv)
+    times = [float(s) for s in a.times.split(",")]
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    t_max = 0.0
+    print(f"ratio of mean x/r_p to Frenkel sqrt(t/{a.tau_s:g} s):")
+    print("run".ljust(28) + "".join(f"{t:>9g} s" for t in times))
+    for path in a.csv:
+        d = read_csv(path)
+        t = d["t_s"]
+        label = os.path.splitext(os.path.basename(path))[0]
+        t_max = max(t_max, t[-1])
+        ax1.plot(t, d["x_over_rp"], "o-", ms=3, label=label)
+        ax2.plot(t, d["thickness_m"] * 1e6, "o-", ms=3, label=label)
+        ratios = []
+        for ti in times:
+            v = at(t, d["x_over_rp"], ti)
+            ratios.append(f"{v / float(frenkel.frenkel(ti, a.tau_s)):>11.3f}" if v else " " * 11)
+        print(label.ljust(28) + "".join(ratios))
+    tt = np.linspace(0.0, t_max, 200)
+    ax1.plot(tt, frenkel.frenkel(tt, a.tau_s), "k--", label=f"Frenkel, tau_s = {a.tau_s:g} s")
+    ax1.plot(tt, frenkel.modified_frenkel(tt, a.tau_s)[0], "k:",
+             label="modified Frenkel (Pokluda et al.)")
+    ax1.set_xlabel("sintering time t (s)")
+    ax1.set_ylabel("mean neck radius x / r_p")
+    ax1.legend(fontsize=8)
+    ax2.set_xlabel("sintering time t (s)")
+    ax2.set_ylabel("layer thickness 2<z> (um)")
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(a.out, dpi=120)
+    print(f"plot written to {a.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
