@@ -40,3 +40,13 @@ endforeach()
 add_test(NAME lammps_tree_untouched
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${LAMMPS_SOURCE_DIR} -DSTAGE=${LAMMPS_STAGE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tree_untouched.cmake)
+
+# the post-processing tools (Frenkel, modified Frenkel)
+add_test(NAME tools_python COMMAND ${SINTER_PYTHON} ${PROJECT_SOURCE_DIR}/tools/test_tools.py)
+
+# a shortened layer (300 particles, 20 s, n = 1 and n = 3, 2 ranks)
+add_test(NAME example_layer
+  COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+    bash ${PROJECT_SOURCE_DIR}/examples/layer/test.sh $<TARGET_FILE:lmp>
+    ${CMAKE_CURRENT_BINARY_DIR}/example_layer)
+set_tests_properties(example_layer PROPERTIES PROCESSORS 2)

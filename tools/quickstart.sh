@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Fresh machine to first result: install dependencies, build build/lmp, run the
-# headline example (two sintering PS spheres, checked against the closed form).
+# Fresh machine to first result: install dependencies, build build/lmp, then run
+# the headline example: the paper's sintered layer (2178 PS particles, viscous
+# sintering n = 1, tau_s = 666 s, 180 s) on 2 MPI ranks, with Figure 5's plot.
+# Results: examples/layer/out/layer_n1.csv, layer.png, layer_n1.png, log.layer_n1
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 bash "$top/tools/install-deps.sh"
 bash "$top/tools/build.sh" "$@"
-bash "$top/examples/two-particle/run.sh" "$top/build/lmp" "$top/examples/two-particle/out"
+bash "$top/examples/layer/run.sh" --np 2 --n 1 --t-end 180
