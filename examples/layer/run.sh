@@ -7,13 +7,16 @@
 #   --n N            sintering exponent, 1 (tau_s = 666 s) or 3 (110 h) (default 1)
 #   --t-end T        simulated sintering time in s (default 180)
 #   --natoms N, --L L, --seed S   packing size, box edge (m), seed (default 2178, 60e-6, 4271)
+#   --tc-scale S     collision time / 5 ms, for deposition and sintering (default 1);
+#                    the time steps scale with it
+#   --dt DT          time step of the sintering run (default 2e-4 x tc-scale)
 #   --name NAME      run name (default layer_n<N>); extra -var settings after --
 # Writes OUT/NAME.csv (time series), OUT/NAME.dump (trajectory), OUT/NAME.png
 # (picture), OUT/log.NAME and OUT/layer.png (x/r_p vs t with Frenkel curves).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
-lmp=$top/build/lmp out=$here/out np=2 n=1 t_end=180 natoms=2178 L=60e-6 seed=4271 name=""
+lmp=$top/build/lmp out=$here/out np=2 n=1 t_end=180 natoms=2178 L=60e-6 seed=4271 name="" tc=1.0 dt_set=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --lmp) lmp=$2; shift 2 ;;
@@ -25,6 +28,8 @@ while [ $# -gt 0 ]; do
     --L) L=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --name) name=$2; shift 2 ;;
+    --tc-scale) tc=$2; shift 2 ;;
+    --dt) dt_set=$2; shift 2 ;;
     --) shift; break ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
@@ -36,18 +41,22 @@ run() { if [ "$np" -gt 1 ]; then mpirun -np "$np" "$lmp" "$@"; else "$lmp" "$@";
 
 mkdir -p "$out"
 cd "$out"
-restart=layer_${natoms}_${seed}.restart
+dt_dep=$(awk -v s="$tc" 'BEGIN {print 1.5e-4 * s}')
+dt=${dt_set:-$(awk -v s="$tc" 'BEGIN {print 2.0e-4 * s}')}
+tag=${natoms}_${seed}
+[ "$tc" = "1.0" ] || tag=${tag}_tc$tc
+restart=layer_${tag}.restart
 if [ ! -f "$restart" ]; then
   echo "[layer] depositing $natoms particles (seed $seed) -> $out/$restart"
-  run -in "$here/in.deposit" -log log.deposit_${natoms}_${seed} -screen none \
+  run -in "$here/in.deposit" -log log.deposit_$tag -screen none \
     -var potentials "$top/potentials" -var natoms "$natoms" -var L "$L" -var seed "$seed" \
-    -var restart "$restart"
-  grep "^deposited" log.deposit_${natoms}_${seed}
+    -var restart "$restart" -var tc_scale "$tc" -var dt "$dt_dep"
+  grep "^deposited" log.deposit_$tag
 fi
 echo "[layer] sintering n = $n for $t_end s on $np rank(s) -> $out/$name.csv (progress: thermo every 10 s)"
 start=$(date +%s)
 run -in "$here/in.sinter" -log log.$name -var potentials "$top/potentials" -var restart "$restart" \
-  -var n "$n" -var t_end "$t_end" -var name "$name" "$@" |
+  -var n "$n" -var t_end "$t_end" -var name "$name" -var tc_scale "$tc" -var dt "$dt" "$@" |
   awk '/^ +Step/ {show = 1} show && /^ +[0-9]+ / {print; fflush()} /^Loop time/ {print; show = 0}'
 echo "[layer] $name: $(( $(date +%s) - start )) s wall time"
 "$python" "$top/tools/plot_layer.py" --out layer.png "$out"/layer_n*.csv
