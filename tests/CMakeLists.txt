@@ -6,7 +6,7 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 # mpirun as root needs explicit permission; tests set it themselves
 set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
-foreach(_t contact_law sintering lammps_integration parallel)
+foreach(_t contact_law sintering lammps_integration parallel indenter)
   add_executable(test_${_t} test_${_t}.cpp main_mpi.cpp)
   target_link_libraries(test_${_t} PRIVATE lammps GTest::gtest)
   target_include_directories(test_${_t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -18,6 +18,7 @@ add_dependencies(test_lammps_integration lmp)
 
 add_test(NAME contact_law COMMAND test_contact_law)
 add_test(NAME sintering COMMAND test_sintering)
+add_test(NAME indenter COMMAND test_indenter)
 add_test(NAME lammps_integration COMMAND test_lammps_integration
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME parallel_2ranks
@@ -50,3 +51,8 @@ add_test(NAME example_layer
     bash ${PROJECT_SOURCE_DIR}/examples/layer/test.sh $<TARGET_FILE:lmp>
     ${CMAKE_CURRENT_BINARY_DIR}/example_layer)
 set_tests_properties(example_layer PROPERTIES PROCESSORS 2)
+
+# compute indenter/force summed over 2 ranks gives the same figures
+add_test(NAME indenter_2ranks
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:test_indenter>)
+set_tests_properties(indenter_2ranks PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2)

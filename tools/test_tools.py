@@ -9,6 +9,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import frenkel  # noqa: E402
+import reduced_modulus  # noqa: E402
 
 
 class FrenkelTest(unittest.TestCase):
@@ -40,6 +41,57 @@ class FrenkelTest(unittest.TestCase):
         x1, _ = frenkel.modified_frenkel(t, 666.0, steps_per_sample=200)
         x2, _ = frenkel.modified_frenkel(t, 666.0, steps_per_sample=2000)
         np.testing.assert_allclose(x1, x2, rtol=1e-8)
+
+
+class ReducedModulusTest(unittest.TestCase):
+    R = 63.5e-6    # the experiment's ruby sphere
+
+    def hertz(self, e_red, h):
+        return 4.0 / 3.0 * e_red * math.sqrt(self.R) * h**1.5
+
+    def test_elastic_hertz_gives_back_its_modulus(self):
+        for e_red, hmax in ((1.0e6, 0.5e-6), (3.0e8, 2.0e-6), (5.0e7, 1.0e-6)):
+            h_load = np.linspace(0.0, hmax, 200)
+            h = np.concatenate([h_load, h_load[::-1][1:]])
+            r = reduced_modulus.reduced_modulus(h, self.hertz(e_red, h), self.R)
+            self.assertAlmostEqual(r["m"], 1.5, delta=1e-3)
+            self.assertLess(abs(r["E_red"] / e_red - 1.0), 0.01, r)
+            # contact depth of Hertz: h_max / 2
+            self.assertAlmostEqual(r["h_c"] / hmax, 0.5, delta=1e-3)
+
+    def test_plastic_unloading(self):
+        # unloading from a residual depth h_f: P = alpha (h - h_f)^1.5 with the
+        # same stiffness law as a Hertz contact of radius R_eff
+        e_red, hmax, hf = 2.0e7, 1.0e-6, 0.4e-6
+        h_load = np.linspace(0.0, hmax, 100)
+        p_load = self.hertz(e_red, h_load) * 1.3
+        h_un = np.linspace(hmax, hf, 100)
+        alpha = p_load[-1] / (hmax - hf) ** 1.5
+        p_un = alpha * (h_un - hf) ** 1.5
+        r = reduced_modulus.reduced_modulus(np.concatenate([h_load, h_un]),
+                                            np.concatenate([p_load, p_un]), self.R)
+        self.assertAlmostEqual(r["h_f"] / hf, 1.0, delta=1e-3)
+        s = 1.5 * alpha * (hmax - hf) ** 0.5
+        self.assertAlmostEqual(r["S"] / s, 1.0, delta=1e-3)
+        hc = hmax - 0.75 * p_load[-1] / s
+        e = math.sqrt(math.pi) * s / (2 * math.sqrt(math.pi * (2 * self.R * hc - hc * hc)))
+        self.assertAlmostEqual(r["E_red"] / e, 1.0, delta=1e-3)
+
+    def test_command_line_last_line(self):
+        import io
+        import tempfile
+        from contextlib import redirect_stdout
+        h = np.concatenate([np.linspace(0, 1e-6, 50), np.linspace(1e-6, 0, 50)[1:]])
+        with tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False) as f:
+            f.write("# depth (m) force (N)\n")
+            np.savetxt(f, np.column_stack([h, self.hertz(1e7, h)]))
+        out = io.StringIO()
+        with redirect_stdout(out):
+            reduced_modulus.main(["--radius", str(self.R), f.name])
+        os.unlink(f.name)
+        last = out.getvalue().strip().splitlines()[-1]
+        self.assertTrue(last.endswith("Pa"))
+        self.assertLess(abs(float(last.split()[-2]) / 1e7 - 1), 0.01)
 
 
 if __name__ == "__main__":
