@@ -36,15 +36,6 @@ namespace Granular_NS {
     double calculate_forces() override;
     void set_fncrit() override;
 
-    // contact law of two spheres at overlap delta with r_p = 2 R_eff, exposed for
-    // verification: updates delta_p by the plastic branches of the force law
-    // (no sintering) and returns f_ep = k(delta_p) (delta - delta_p)
-    double elastoplastic_force(double delta, double rp, double &delta_p) const;
-    // one sintering step of length dt at elasto-plastic force fep (paper eq. 4)
-    double sinter_step(double delta_p, double rp, double fep, double dt) const;
-    double stiffness(double delta_p, double rp) const;
-    bool sintering_enabled() const { return tau_s > 0.0; }
-
     // neck radius: radius of the circle in which two spheres (radii r1, r2, centre
     // distance r1 + r2 - delta) intersect; r2 = 0 stands for a flat wall
     static double neck_radius(double r1, double r2, double delta);
@@ -55,6 +46,12 @@ namespace Granular_NS {
     int psi_case, n_case;
     double dt_warned;    // time step of the last warning (0: none yet)
 
+    // the laws for two spheres at overlap delta with r_p = 2 R_eff:
+    // f_ep = k(delta_p) (delta - delta_p) after the plastic branches update delta_p
+    double elastoplastic_force(double delta, double rp, double &delta_p) const;
+    // one sintering step of length dt at elasto-plastic force fep (paper eq. 4)
+    double sinter_step(double delta_p, double rp, double fep, double dt) const;
+    double stiffness(double delta_p, double rp) const;
     double loading_plastic_overlap(double delta, double dpc) const;
     double cohesive_plastic_overlap(double delta, double dpc, double delta_p) const;
     void warn_timestep(double, double);
