@@ -3,7 +3,9 @@
 J. Mater. Res. 7 (1992) 1564) with the spherical area function.
 
 The input is a two-column text file: depth h (m) and force P (N), one line per
-sample, '#' for comments, loading first and unloading after the maximum force.
+sample, '#' for comments: loading, an optional hold at the maximum depth, then
+unloading. Unloading starts at the last sample at the maximum depth (the end of
+the hold); P_max and h_max are taken there.
 
 1. The upper part of the unloading curve (P >= --fit-fraction P_max) is fitted
    by P = alpha (h - h_f)^m: for each trial h_f a straight-line fit in log-log,
@@ -59,7 +61,7 @@ def reduced_modulus(h, p, radius, fit_fraction=0.5):
     """dict with P_max, h_max, fit parameters, S, h_c, A and E_red."""
     h = np.asarray(h, dtype=float)
     p = np.asarray(p, dtype=float)
-    imax = int(np.argmax(p))
+    imax = int(np.nonzero(h >= h.max())[0][-1])
     pmax, hmax = p[imax], h[imax]
     unload_h, unload_p = h[imax:], p[imax:]
     sel = unload_p >= fit_fraction * pmax

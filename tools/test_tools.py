@@ -9,6 +9,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import frenkel  # noqa: E402
+import indentation  # noqa: E402
 import reduced_modulus  # noqa: E402
 
 
@@ -77,6 +78,22 @@ class ReducedModulusTest(unittest.TestCase):
         e = math.sqrt(math.pi) * s / (2 * math.sqrt(math.pi * (2 * self.R * hc - hc * hc)))
         self.assertAlmostEqual(r["E_red"] / e, 1.0, delta=1e-3)
 
+    def test_hold_at_maximum_depth(self):
+        # a hold at h_max during which the force relaxes: unloading starts at
+        # the end of the hold, so P_max is the relaxed force there
+        e_red, hmax, hf = 2.0e7, 1.0e-6, 0.4e-6
+        h_load = np.linspace(0.0, hmax, 100)
+        p_load = self.hertz(e_red, h_load)
+        p_end = 0.9 * p_load[-1]
+        h_hold, p_hold = np.full(20, hmax), np.linspace(p_load[-1], p_end, 20)
+        h_un = np.linspace(hmax, hf, 100)
+        alpha = p_end / (hmax - hf) ** 1.5
+        r = reduced_modulus.reduced_modulus(np.concatenate([h_load, h_hold, h_un]),
+                                            np.concatenate([p_load, p_hold, alpha * (h_un - hf) ** 1.5]),
+                                            self.R)
+        self.assertEqual(r["P_max"], p_end)
+        self.assertAlmostEqual(r["S"] / (1.5 * alpha * (hmax - hf) ** 0.5), 1.0, delta=1e-3)
+
     def test_command_line_last_line(self):
         import io
         import tempfile
@@ -92,6 +109,38 @@ class ReducedModulusTest(unittest.TestCase):
         last = out.getvalue().strip().splitlines()[-1]
         self.assertTrue(last.endswith("Pa"))
         self.assertLess(abs(float(last.split()[-2]) / 1e7 - 1), 0.01)
+
+
+class IndentationGeometryTest(unittest.TestCase):
+    """Top surface under the tip (tools/indentation.py) against closed forms."""
+    box = [[0.0, 10e-6], [0.0, 10e-6], [0.0, 20e-6]]
+
+    def atoms(self, rows):
+        a = np.array(rows, dtype=float)
+        return dict(x=a[:, 0], y=a[:, 1], z=a[:, 2], radius=a[:, 3])
+
+    def test_tip_touches_the_highest_sphere_first(self):
+        # sphere 1 on the axis, sphere 2 higher but off-axis: for a tip of radius
+        # R the first touch is at max_i z_i + sqrt((R + r_i)^2 - rho_i^2) - R
+        R, r = 20e-6, 1.5e-6
+        atoms = self.atoms([[5e-6, 5e-6, 4e-6, r], [8e-6, 5e-6, 4.2e-6, r]])
+        z1 = 4e-6 + r
+        z2 = 4.2e-6 + math.sqrt((R + r) ** 2 - 9e-12) - R
+        zs = indentation.tip_contact_height(self.box, atoms, 5e-6, 5e-6, R)
+        self.assertAlmostEqual(zs / max(z1, z2), 1.0, delta=1e-12)
+        # through the periodic boundary: a sphere at x = 0.5 um seen from x0 = 9.5 um
+        atoms = self.atoms([[0.5e-6, 5e-6, 4e-6, r]])
+        zs = indentation.tip_contact_height(self.box, atoms, 9.5e-6, 5e-6, R)
+        self.assertAlmostEqual(zs, 4e-6 + math.sqrt((R + r) ** 2 - 1e-12) - R, delta=1e-18)
+
+    def test_mean_surface_of_one_sphere_cap(self):
+        # rays in a disc of radius a < r over one sphere: mean height
+        # z + 2/3 (r^3 - (r^2 - a^2)^(3/2)) / a^2
+        r, z, a = 2e-6, 3e-6, 1.5e-6
+        atoms = self.atoms([[5e-6, 5e-6, z, r]])
+        zs = indentation.surface_height(self.box, atoms, 5e-6, 5e-6, disc=a, spacing=0.005e-6)
+        exact = z + 2.0 / 3.0 * (r ** 3 - (r * r - a * a) ** 1.5) / (a * a)
+        self.assertAlmostEqual(zs / exact, 1.0, delta=2e-4)
 
 
 if __name__ == "__main__":

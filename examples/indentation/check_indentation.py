@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Checks of a (shortened) indentation run, for ctest example_indentation.
+
+usage: check_indentation.py OUTDIR TS_SHORT TS_LONG
+
+For each sintering time, OUTDIR/tsT.txt (apex height, force, force from the
+atoms' force balance) and OUTDIR/tsT_fd.txt (depth, force):
+1. compute indenter/force equals the force balance of the atoms (the net z force
+   on them less the base wall's), to round-off;
+2. the force is exactly zero before the tip reaches the top surface z_s (depth
+   < 0) and becomes positive within one output interval of depth 0;
+3. the force rises while loading: the mean force in five equal depth bins of the
+   loading branch increases from bin to bin;
+and 4. E_red (Oliver-Pharr, OUTDIR/indentation.csv) is larger after TS_LONG s
+of sintering than after TS_SHORT s.
+"""
+import csv
+import os
+import sys
+
+import numpy as np
+
+
+def main(out, ts_short, ts_long):
+    failures = []
+
+    def check(ok, text):
+        print(("ok   " if ok else "FAIL ") + text)
+        if not ok:
+            failures.append(text)
+
+    for ts in (ts_short, ts_long):
+        raw = np.loadtxt(os.path.join(out, f"ts{ts}.txt"), comments="#", ndmin=2)
+        fd = np.loadtxt(os.path.join(out, f"ts{ts}_fd.txt"), comments="#", ndmin=2)
+        h, p = fd[:, 0], fd[:, 1]
+        pmax = p.max()
+        dev = np.max(np.abs(raw[:, 1] - raw[:, 2])) / pmax
+        check(dev < 1e-9, f"t_s = {ts} s: [ measured ] |indenter/force - force balance| / P_max = {dev:.2e} (< 1e-9)")
+        step = np.max(np.abs(np.diff(h[: np.argmax(h)])))
+        before = p[h < 0.0]
+        first = h[np.nonzero(p > 0.0)[0][0]]
+        check(before.size > 10 and np.all(before == 0.0),
+              f"t_s = {ts} s: force exactly 0 at all {before.size} samples above the top surface")
+        check(0.0 <= first <= 1.01 * step,
+              f"t_s = {ts} s: [ measured ] first force at depth {first:.3e} m, within one output interval "
+              f"({step:.3e} m) of z_s")
+        iturn = int(np.argmax(p >= pmax))  # loading ends where the force first reaches its maximum
+        hl, pl = h[: iturn + 1], p[: iturn + 1]
+        edges = np.linspace(0.0, hl.max(), 6)
+        means = [pl[(hl >= a) & (hl < b)].mean() for a, b in zip(edges[:-1], edges[1:])]
+        check(bool(np.all(np.diff(means) > 0.0)),
+              f"t_s = {ts} s: [ measured ] mean force in 5 depth bins while loading (uN): "
+              + " ".join(f"{m * 1e6:.2f}" for m in means))
+
+    with open(os.path.join(out, "indentation.csv")) as f:
+        rows = {float(r["t_s_s"]): r for r in csv.DictReader(f)}
+    e_short, e_long = float(rows[float(ts_short)]["E_red_Pa"]), float(rows[float(ts_long)]["E_red_Pa"])
+    check(e_long > e_short, f"[ measured ] E_red({ts_long} s) / E_red({ts_short} s) = {e_long / e_short:.3f} (> 1); "
+          f"E_red = {e_short:.4g} Pa, {e_long:.4g} Pa")
+    if failures:
+        print(f"{len(failures)} check(s) failed")
+        return 1
+    print("all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    sys.exit(main(*sys.argv[1:]))

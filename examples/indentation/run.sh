@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Indentation of sintered layers: sinter the layer once (examples/layer, n = 1,
+# tau_s = 666 s, a restart file every restart-every s), then for each sintering
+# time switch sintering off, press the 63.5 um sphere in and withdraw it, and
+# compute the reduced modulus (Oliver-Pharr, spherical area function).
+# usage: run.sh [options] [-- extra -var settings for in.indent]
+#   --lmp PATH       LAMMPS binary (default: build/lmp of this project)
+#   --out DIR        output folder (default: examples/indentation/out)
+#   --layer DIR      folder of the sintered layer's restart files (default: OUT/layer)
+#   --np N           MPI ranks (default: 2)
+#   --ts "T1 T2 .."  sintering times in s (default: "20 40 60 90 120 180")
+#   --restart-every S  restart cadence of the sintering run in s (default 10;
+#                    every sintering time must be a multiple of it)
+#   --natoms N, --L L  layer size and box edge (default 2178, 60e-6)
+#   --speed V        tip speed in m/s (default 0.5e-6)
+#   --pmax P         force at which the tip turns back, N (default 60e-6)
+#   --radius R       tip radius, m (default 63.5e-6, the experiment's ruby sphere)
+# Writes, per sintering time T: OUT/tsT.txt (apex height, force), OUT/tsT_fd.txt
+# (depth below the top surface, force), OUT/tsT_cut.png (vertical cut at the
+# deepest point); and OUT/indentation.csv (E_red table), OUT/indentation_ered.png,
+# OUT/indentation_force_depth.png.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+lmp=$top/build/lmp out=$here/out layer="" np=2 ts="20 40 60 90 120 180" every=10
+natoms=2178 L=60e-6 speed=0.5e-6 pmax=60e-6 radius=63.5e-6
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --lmp) lmp=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --layer) layer=$2; shift 2 ;;
+    --np) np=$2; shift 2 ;;
+    --ts) ts=$2; shift 2 ;;
+    --restart-every) every=$2; shift 2 ;;
+    --natoms) natoms=$2; shift 2 ;;
+    --L) L=$2; shift 2 ;;
+    --speed) speed=$2; shift 2 ;;
+    --pmax) pmax=$2; shift 2 ;;
+    --radius) radius=$2; shift 2 ;;
+    --) shift; break ;;
+    *) echo "unknown option $1" >&2; exit 2 ;;
+  esac
+done
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+layer=${layer:-$out/layer}
+python=/usr/bin/python3
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+run() { if [ "$np" -gt 1 ]; then mpirun -np "$np" "$lmp" "$@"; else "$lmp" "$@"; fi; }
+dt=2.0e-4   # the sintering run's time step (examples/layer/in.sinter); restart files are NAME_<step>
+step() { awk -v t="$1" -v dt="$dt" 'BEGIN {printf "%d", t / dt + 0.5}'; }
+
+tmax=0
+for t in $ts; do
+  awk -v t="$t" -v e="$every" 'BEGIN {r = t / e; exit (r == int(r)) ? 0 : 1}' ||
+    { echo "ERROR: sintering time $t s is not a multiple of --restart-every $every s" >&2; exit 2; }
+  tmax=$(awk -v a="$tmax" -v b="$t" 'BEGIN {print (b > a) ? b : a}')
+done
+if [ ! -f "$layer/ts_$(step "$tmax").restart" ]; then
+  echo "[indentation] sintering the layer for $tmax s (restart files every $every s) in $layer"
+  bash "$top/examples/layer/run.sh" --lmp "$lmp" --out "$layer" --np "$np" --natoms "$natoms" --L "$L" \
+    --n 1 --t-end "$tmax" --name ts -- -var restart_every "$every" -var dump_every 1000000
+fi
+
+cd "$out"
+curves=()
+for t in $ts; do
+  name=ts$t
+  echo "[indentation] t_s = $t s: tip at $speed m/s to $pmax N and back -> $out/${name}_fd.txt"
+  start=$(date +%s)
+  run -in "$here/in.indent" -log "log.$name" -var potentials "$top/potentials" \
+    -var restart "$layer/ts_$(step "$t").restart" -var name "$name" -var speed "$speed" \
+    -var pmax "$pmax" -var R "$radius" "$@" |
+    awk '/^ +Step/ {show = 1} show && /^ +[0-9]+ / {print; fflush()} /^Loop time/ {show = 0}'
+  grep -q "^Fix halt condition" "log.$name" ||
+    { echo "ERROR: in.indent did not reach pmax for t_s = $t s, see $out/log.$name" >&2; exit 1; }
+  "$python" "$top/tools/indentation.py" depth "$name.txt" "${name}_start.dump" "${name}_fd.txt"
+  zs=$(sed -n 's/.*z_s = \([^ ]*\) m:.*/\1/p' "${name}_fd.txt")
+  "$python" "$top/tools/indentation.py" cut "${name}_deepest.dump" "$name.txt" "${name}_cut.png" \
+    --surface "$zs" --title "t_s = $t s: vertical cut through the tip axis at the deepest point"
+  echo "[indentation] $name: $(( $(date +%s) - start )) s wall time"
+  curves+=("$t=${name}_fd.txt")
+done
+"$python" "$top/tools/indentation.py" summary --radius "$radius" --out indentation "${curves[@]}"
