@@ -56,3 +56,12 @@ set_tests_properties(example_layer PROPERTIES PROCESSORS 2)
 add_test(NAME indenter_2ranks
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:test_indenter>)
 set_tests_properties(indenter_2ranks PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2)
+
+# a shortened indentation (300-particle layer sintered 10 and 40 s, 20 um tip
+# to 1 um depth, 2 ranks): force balance, zero force above the top surface,
+# force rising while loading, E_red larger after longer sintering
+add_test(NAME example_indentation
+  COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+    bash ${PROJECT_SOURCE_DIR}/examples/indentation/test.sh $<TARGET_FILE:lmp>
+    ${CMAKE_CURRENT_BINARY_DIR}/example_indentation)
+set_tests_properties(example_indentation PROPERTIES PROCESSORS 2)

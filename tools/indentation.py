@@ -49,12 +49,13 @@ def read_dump(path):
 
 
 def read_tip(raw):
-    """x0, y0, R from the header of in.indent's apex/force file."""
+    """x0, y0, R and (if given) z_s from the header of in.indent's apex/force file."""
     with open(raw) as f:
         for s in f:
             if s.startswith("# tip axis"):
-                w = s.split()
-                return float(w[4]), float(w[6]), float(w[8])
+                w = s.replace(",", " ").split()
+                val = {k: float(w[w.index(k) + 1]) for k in ("x0", "y0", "radius", "z_s") if k in w}
+                return val["x0"], val["y0"], val["radius"], val.get("z_s")
     raise ValueError(f"{raw}: no '# tip axis' header line")
 
 
@@ -98,8 +99,11 @@ def tip_contact_height(box, atoms, x0, y0, radius):
 
 def cmd_depth(a):
     box, atoms = read_dump(a.start)
-    x0, y0, radius = read_tip(a.raw)
+    x0, y0, radius, zs_lammps = read_tip(a.raw)
     zs = tip_contact_height(box, atoms, x0, y0, radius)
+    if zs_lammps is not None and abs(zs - zs_lammps) > 1e-9 * zs:
+        raise SystemExit(f"ERROR: top surface from {a.start} ({zs:.9e} m) differs from in.indent's "
+                         f"({zs_lammps:.9e} m)")
     zmean = surface_height(box, atoms, x0, y0, a.disc, a.spacing)
     raw = np.loadtxt(a.raw, comments="#", ndmin=2)
     depth = zs - raw[:, 0]
@@ -128,9 +132,9 @@ def cmd_cut(a):
     from matplotlib.patches import Circle
 
     box, atoms = read_dump(a.dump)
-    x0, y0, radius = read_tip(a.raw)
+    x0, y0, radius, _ = read_tip(a.raw)
     raw = np.loadtxt(a.raw, comments="#", ndmin=2)
-    apex = raw[np.argmax(raw[:, 1]), 0]
+    apex = raw[:, 0].min()   # NAME_deepest.dump is written at the deepest point
     lx = box[0][1] - box[0][0]
     # spheres cut by the plane y = y0 (and their images), shown as their cross-sections
     sph = periodic_images(box, atoms, x0, y0, 0.75 * lx)
@@ -159,7 +163,7 @@ def cmd_cut(a):
     ax.set_aspect("equal")
     ax.set_xlabel("x (µm)")
     ax.set_ylabel("z (µm)")
-    ax.set_title(a.title or f"cut y = {y0 * 1e6:.1f} µm at the deepest point, force {raw[:, 1].max() * 1e6:.1f} µN")
+    ax.set_title(a.title or f"cut y = {y0 * 1e6:.1f} µm at the deepest point")
     fig.tight_layout()
     fig.savefig(a.out, dpi=130)
     print(f"{len(s)} particle sections -> {a.out}")

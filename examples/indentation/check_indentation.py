@@ -9,8 +9,9 @@ atoms' force balance) and OUTDIR/tsT_fd.txt (depth, force):
    on them less the base wall's), to round-off;
 2. the force is exactly zero before the tip reaches the top surface z_s (depth
    < 0) and becomes positive within one output interval of depth 0;
-3. the force rises while loading: the mean force in five equal depth bins of the
-   loading branch increases from bin to bin;
+3. the force rises while loading: the mean force in each third of the loading
+   depth is larger than in the third before (thirds, because the curve of a
+   granular layer is serrated by rearrangements on the scale of 0.1-0.2 um);
 and 4. E_red (Oliver-Pharr, OUTDIR/indentation.csv) is larger after TS_LONG s
 of sintering than after TS_SHORT s.
 """
@@ -41,15 +42,15 @@ def main(out, ts_short, ts_long):
         first = h[np.nonzero(p > 0.0)[0][0]]
         check(before.size > 10 and np.all(before == 0.0),
               f"t_s = {ts} s: force exactly 0 at all {before.size} samples above the top surface")
-        check(0.0 <= first <= 1.01 * step,
+        check(-1e-12 <= first <= 1.01 * step,
               f"t_s = {ts} s: [ measured ] first force at depth {first:.3e} m, within one output interval "
               f"({step:.3e} m) of z_s")
         iturn = int(np.argmax(p >= pmax))  # loading ends where the force first reaches its maximum
         hl, pl = h[: iturn + 1], p[: iturn + 1]
-        edges = np.linspace(0.0, hl.max(), 6)
+        edges = np.linspace(0.0, hl.max(), 4)
         means = [pl[(hl >= a) & (hl < b)].mean() for a, b in zip(edges[:-1], edges[1:])]
         check(bool(np.all(np.diff(means) > 0.0)),
-              f"t_s = {ts} s: [ measured ] mean force in 5 depth bins while loading (uN): "
+              f"t_s = {ts} s: [ measured ] mean force in the thirds of the loading depth (uN): "
               + " ".join(f"{m * 1e6:.2f}" for m in means))
 
     with open(os.path.join(out, "indentation.csv")) as f:

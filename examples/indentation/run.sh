@@ -3,7 +3,8 @@
 # tau_s = 666 s, a restart file every restart-every s), then for each sintering
 # time switch sintering off, press the 63.5 um sphere in and withdraw it, and
 # compute the reduced modulus (Oliver-Pharr, spherical area function).
-# usage: run.sh [options] [-- extra -var settings for in.indent]
+# usage: run.sh [options] [-- extra -var settings for in.sinter and in.indent,
+#        e.g. -- -var ps_kcrit 1600 for another parameter set; use its own --layer]
 #   --lmp PATH       LAMMPS binary (default: build/lmp of this project)
 #   --out DIR        output folder (default: examples/indentation/out)
 #   --layer DIR      folder of the sintered layer's restart files (default: OUT/layer)
@@ -13,7 +14,8 @@
 #                    every sintering time must be a multiple of it)
 #   --natoms N, --L L  layer size and box edge (default 2178, 60e-6)
 #   --speed V        tip speed in m/s (default 0.5e-6)
-#   --pmax P         force at which the tip turns back, N (default 60e-6)
+#   --depth H        depth below the top surface at which the tip turns back, m (default 2e-6)
+#   --pmax P         or, if > 0, the force at which it turns back, N (default 0: off)
 #   --radius R       tip radius, m (default 63.5e-6, the experiment's ruby sphere)
 # Writes, per sintering time T: OUT/tsT.txt (apex height, force), OUT/tsT_fd.txt
 # (depth below the top surface, force), OUT/tsT_cut.png (vertical cut at the
@@ -23,7 +25,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 lmp=$top/build/lmp out=$here/out layer="" np=2 ts="20 40 60 90 120 180" every=10
-natoms=2178 L=60e-6 speed=0.5e-6 pmax=60e-6 radius=63.5e-6
+natoms=2178 L=60e-6 speed=0.5e-6 depth=2e-6 pmax=0 radius=63.5e-6
 while [ $# -gt 0 ]; do
   case "$1" in
     --lmp) lmp=$2; shift 2 ;;
@@ -35,6 +37,7 @@ while [ $# -gt 0 ]; do
     --natoms) natoms=$2; shift 2 ;;
     --L) L=$2; shift 2 ;;
     --speed) speed=$2; shift 2 ;;
+    --depth) depth=$2; shift 2 ;;
     --pmax) pmax=$2; shift 2 ;;
     --radius) radius=$2; shift 2 ;;
     --) shift; break ;;
@@ -45,6 +48,7 @@ mkdir -p "$out"
 out=$(cd "$out" && pwd)
 layer=${layer:-$out/layer}
 python=/usr/bin/python3
+case $lmp in */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac   # the scripts change folder
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 run() { if [ "$np" -gt 1 ]; then mpirun -np "$np" "$lmp" "$@"; else "$lmp" "$@"; fi; }
 dt=2.0e-4   # the sintering run's time step (examples/layer/in.sinter); restart files are NAME_<step>
@@ -59,21 +63,19 @@ done
 if [ ! -f "$layer/ts_$(step "$tmax").restart" ]; then
   echo "[indentation] sintering the layer for $tmax s (restart files every $every s) in $layer"
   bash "$top/examples/layer/run.sh" --lmp "$lmp" --out "$layer" --np "$np" --natoms "$natoms" --L "$L" \
-    --n 1 --t-end "$tmax" --name ts -- -var restart_every "$every" -var dump_every 1000000
+    --n 1 --t-end "$tmax" --name ts -- -var restart_every "$every" -var dump_every "$tmax" "$@"
 fi
 
 cd "$out"
 curves=()
 for t in $ts; do
   name=ts$t
-  echo "[indentation] t_s = $t s: tip at $speed m/s to $pmax N and back -> $out/${name}_fd.txt"
+  echo "[indentation] t_s = $t s: tip at $speed m/s to $depth m (or $pmax N, if > 0) and back -> $out/${name}_fd.txt"
   start=$(date +%s)
   run -in "$here/in.indent" -log "log.$name" -var potentials "$top/potentials" \
     -var restart "$layer/ts_$(step "$t").restart" -var name "$name" -var speed "$speed" \
-    -var pmax "$pmax" -var R "$radius" "$@" |
+    -var depth "$depth" -var pmax "$pmax" -var R "$radius" "$@" |
     awk '/^ +Step/ {show = 1} show && /^ +[0-9]+ / {print; fflush()} /^Loop time/ {show = 0}'
-  grep -q "^Fix halt condition" "log.$name" ||
-    { echo "ERROR: in.indent did not reach pmax for t_s = $t s, see $out/log.$name" >&2; exit 1; }
   "$python" "$top/tools/indentation.py" depth "$name.txt" "${name}_start.dump" "${name}_fd.txt"
   zs=$(sed -n 's/.*z_s = \([^ ]*\) m:.*/\1/p' "${name}_fd.txt")
   "$python" "$top/tools/indentation.py" cut "${name}_deepest.dump" "$name.txt" "${name}_cut.png" \

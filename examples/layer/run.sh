@@ -36,6 +36,7 @@ while [ $# -gt 0 ]; do
 done
 name=${name:-layer_n$n}
 python=/usr/bin/python3
+case $lmp in */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac   # the scripts change folder
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 run() { if [ "$np" -gt 1 ]; then mpirun -np "$np" "$lmp" "$@"; else "$lmp" "$@"; fi; }
 
@@ -59,4 +60,6 @@ run -in "$here/in.sinter" -log log.$name -var potentials "$top/potentials" -var 
   -var n "$n" -var t_end "$t_end" -var name "$name" -var tc_scale "$tc" -var dt "$dt" "$@" |
   awk '/^ +Step/ {show = 1} show && /^ +[0-9]+ / {print; fflush()} /^Loop time/ {print; show = 0}'
 echo "[layer] $name: $(( $(date +%s) - start )) s wall time"
-"$python" "$top/tools/plot_layer.py" --out layer.png "$out"/layer_n*.csv
+# Figure 5 from the standard runs (layer_n1, layer_n3) present, else from this run
+csvs=$(ls layer_n*.csv 2> /dev/null || echo "$name.csv")
+"$python" "$top/tools/plot_layer.py" --out layer.png $csvs
