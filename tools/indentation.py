@@ -20,10 +20,13 @@ z + sqrt(r^2 - d^2), or on the base (z = 0). Periodic images in x and y count.
 
 subcommands
   depth   RAW START.dump OUT     apex/force file of in.indent -> "depth force" file
-  cut     DEEPEST.dump RAW OUT.png [--surface z_s]  vertical cut through the tip axis
+  cut     DEEPEST.dump RAW OUT.png [--surface z_s] [--start START.dump]
+                                                 vertical cut through the tip axis
   summary --radius R --out PREFIX TS=FILE ...       E_red table (CSV, text) and PNGs
+          [--compare LABEL=CSV ...]                  with other parameter sets' E_red ratios
 """
 import argparse
+import csv
 import math
 import os
 import sys
@@ -142,14 +145,23 @@ def cmd_cut(a):
     cutm = (np.abs(dy) < sph[:, 3]) & (np.abs(sph[:, 0] - x0) <= 0.5 * lx)
     s = sph[cutm]
     rc = np.sqrt(s[:, 3] ** 2 - (s[:, 1] - y0) ** 2)
-    coord = atoms["c_coord"][s[:, 4].astype(int)]
+    idx = s[:, 4].astype(int)
+    if a.start:
+        # colour: how far each particle has been pushed down since the start
+        _, start = read_dump(a.start)
+        z0 = dict(zip(start["id"].astype(int), start["z"]))
+        value = np.array([z0[i] for i in atoms["id"].astype(int)])[idx] - atoms["z"][idx]
+        value *= 1e6
+        clim, clabel = (0.0, max(value.max(), 1e-3)), "pushed down since the start (µm)"
+    else:
+        value, clim, clabel = atoms["c_coord"][idx], (0, 10), "contacts per particle"
     fig, ax = plt.subplots(figsize=(10, 4.2))
     pc = PatchCollection([Circle((x * 1e6, z * 1e6), r * 1e6) for x, z, r in zip(s[:, 0], s[:, 2], rc)],
                          cmap="viridis", edgecolor="k", linewidth=0.3)
-    pc.set_array(coord)
-    pc.set_clim(0, 10)
+    pc.set_array(value)
+    pc.set_clim(*clim)
     ax.add_collection(pc)
-    fig.colorbar(pc, ax=ax, label="contacts per particle", fraction=0.03, pad=0.01)
+    fig.colorbar(pc, ax=ax, label=clabel, fraction=0.03, pad=0.01)
     tip = Circle((x0 * 1e6, (apex + radius) * 1e6), radius * 1e6, facecolor="#c0392b", alpha=0.35,
                  edgecolor="#c0392b", linewidth=1.5)
     ax.add_patch(tip)
@@ -203,13 +215,19 @@ def cmd_summary(a):
     print(f"{'t_s (s)':>8} {'P_max (uN)':>10} {'h_max (um)':>10} {'h_f (um)':>9} {'m':>6} "
           f"{'S (N/m)':>9} {'h_c (um)':>9} {'E_red (MPa)':>11} {'ratio':>6}")
     for ts, r in rows:
-        print(f"{ts:8g} {r['P_max'] * 1e6:10.2f} {r['h_max'] * 1e6:10.3f} {r['h_f'] * 1e6:9.3f} {r['m']:6.2f} "
+        print(f"{ts:8g} {r['P_max'] * 1e6:10.2f} {r['h_max'] * 1e6:10.3f} {r['h_f'] * 1e6:9.3f} "
+              f"{r['m']:5.1f}{'*' if r['hf_at_edge'] else ' '} "
               f"{r['S']:9.1f} {r['h_c'] * 1e6:9.3f} {r['E_red'] * 1e-6:11.3f} {r['E_red'] / e0:6.2f}")
 
     fig, ax = plt.subplots(figsize=(6, 4.5))
     t = np.array([ts for ts, _ in rows])
     e = np.array([r["E_red"] for _, r in rows])
-    ax.plot(t, e / e0, "o-", label="simulation (in.indent, Oliver-Pharr)")
+    ax.plot(t, e / e0, "o-", label=a.label)
+    for item in a.compare or []:
+        label, path = item.split("=", 1)
+        with open(path) as f:
+            rr = sorted((float(r["t_s_s"]), float(r["E_red_Pa"])) for r in csv.DictReader(f))
+        ax.plot([x for x, _ in rr], [y / rr[0][1] for _, y in rr], "s--", label=label)
     ax.axhline(6.0, color="0.5", linestyle="--", label="experiment: up to x6 from 20 s to 180 s")
     ax.set_xlabel("sintering time $t_s$ (s)")
     ax.set_ylabel(f"$E_{{red}}$ / $E_{{red}}$({rows[0][0]:g} s)")
@@ -218,6 +236,8 @@ def cmd_summary(a):
     ax.set_title(f"$E_{{red}}$({rows[0][0]:g} s) = {e0 * 1e-6:.3g} MPa")
     fig.tight_layout()
     fig.savefig(a.out + "_ered.png", dpi=130)
+    if any(r["hf_at_edge"] for _, r in rows):
+        print("* h_f at the end of its search range: the fitted unloading is steeper than a power law")
     print(f"E_red({rows[-1][0]:g} s) / E_red({rows[0][0]:g} s) = {e[-1] / e0:.3f}")
     print(f"-> {a.out}.csv, {a.out}_force_depth.png, {a.out}_ered.png")
     return 0
@@ -238,12 +258,17 @@ def main(argv=None):
     p.add_argument("raw")
     p.add_argument("out")
     p.add_argument("--surface", type=float, default=None, help="z_s to draw (m)")
+    p.add_argument("--start", default=None,
+                   help="dump before indentation: colour by downward displacement (else by contacts)")
     p.add_argument("--title", default=None)
     p.set_defaults(func=cmd_cut)
     p = sub.add_parser("summary", help="E_red per sintering time, table and plots")
     p.add_argument("--radius", type=float, required=True)
     p.add_argument("--out", required=True, help="prefix of the CSV and PNG files")
     p.add_argument("--fit-fraction", type=float, default=0.5)
+    p.add_argument("--label", default="simulation (Oliver-Pharr)", help="legend of this series")
+    p.add_argument("--compare", action="append", metavar="LABEL=CSV",
+                   help="add the E_red ratios of another summary CSV to the plot (repeatable)")
     p.add_argument("curves", nargs="+", help="TS=FILE: sintering time (s) and force-depth file")
     p.set_defaults(func=cmd_summary)
     a = ap.parse_args(argv)

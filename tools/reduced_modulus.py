@@ -54,7 +54,8 @@ def power_law_fit(h, p):
         c, d = b - g * (b - a), a + g * (b - a)
     hf = 0.5 * (a + b)
     _, alpha, m = fit(hf)
-    return alpha, hf, m
+    at_edge = hf - lo < 2.0 * (grid[1] - grid[0])
+    return alpha, hf, m, at_edge
 
 
 def reduced_modulus(h, p, radius, fit_fraction=0.5):
@@ -67,14 +68,15 @@ def reduced_modulus(h, p, radius, fit_fraction=0.5):
     sel = unload_p >= fit_fraction * pmax
     if sel.sum() < 3:
         raise ValueError("fewer than 3 unloading points in the fitted range")
-    alpha, hf, m = power_law_fit(unload_h[sel], unload_p[sel])
+    alpha, hf, m, at_edge = power_law_fit(unload_h[sel], unload_p[sel])
     s = m * alpha * (hmax - hf) ** (m - 1.0)
     hc = hmax - EPSILON * pmax / s
     area = math.pi * (2.0 * radius * hc - hc * hc)
     if area <= 0.0:
         raise ValueError("non-positive contact area")
     e_red = math.sqrt(math.pi) * s / (2.0 * math.sqrt(area))
-    return dict(P_max=pmax, h_max=hmax, alpha=alpha, h_f=hf, m=m, S=s, h_c=hc, A=area, E_red=e_red)
+    return dict(P_max=pmax, h_max=hmax, alpha=alpha, h_f=hf, m=m, S=s, h_c=hc, A=area, E_red=e_red,
+                hf_at_edge=at_edge)
 
 
 def main(argv=None):
@@ -88,6 +90,9 @@ def main(argv=None):
     r = reduced_modulus(data[:, 0], data[:, 1], a.radius, a.fit_fraction)
     print(f"P_max = {r['P_max']:.6g} N at h_max = {r['h_max']:.6g} m")
     print(f"unloading fit: P = {r['alpha']:.6g} (h - {r['h_f']:.6g})^{r['m']:.4f}")
+    if r["hf_at_edge"]:
+        print("note: h_f is at the lower end of its search range (20 fitted spans below the data):")
+        print("      the fitted part of the unloading curve is steeper than any power law; S is its slope")
     print(f"S = {r['S']:.6g} N/m, h_c = {r['h_c']:.6g} m, A = {r['A']:.6g} m^2")
     print(f"E_red = {r['E_red']:.6g} Pa")
     return 0

@@ -79,7 +79,7 @@ for t in $ts; do
   "$python" "$top/tools/indentation.py" depth "$name.txt" "${name}_start.dump" "${name}_fd.txt"
   zs=$(sed -n 's/.*z_s = \([^ ]*\) m:.*/\1/p' "${name}_fd.txt")
   "$python" "$top/tools/indentation.py" cut "${name}_deepest.dump" "$name.txt" "${name}_cut.png" \
-    --surface "$zs" --title "t_s = $t s: vertical cut through the tip axis at the deepest point"
+    --surface "$zs" --start "${name}_start.dump" --title "t_s = $t s: vertical cut through the tip axis at the deepest point"
   echo "[indentation] $name: $(( $(date +%s) - start )) s wall time"
   curves+=("$t=${name}_fd.txt")
 done
