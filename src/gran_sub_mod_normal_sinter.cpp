@@ -77,7 +77,10 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   size_history = 2;
   nsvector = 3;
   dt_warned = 0.0;
+  dt_checked = -1.0;
+  meff_warn = 0.0;
   Fep = 0.0;
+  contact_force = &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 0>;
 
   // delta_p and k are scalars: kept as they are when the owner of a pair flips
   nondefault_history_transfer = 1;
@@ -114,9 +117,13 @@ void GranSubModNormalSinter::coeffs_to_local()
                tau_s);
   if (!(n > 0.0)) error->all(FLERR, "Illegal sinter normal model: n = {} must be > 0", n);
 
+  // constants of the inner loop
   dk = kcrit - k1;
   invn = 1.0 / n;
+  inv_phi = 1.0 / phi;
   phin = pow(phi, n);
+  inv_fa_tau = (tau_s > 0.0) ? 1.0 / (fa * tau_s) : 0.0;
+  dt_checked = -1.0;
   if (psi == 0.0)
     psi_case = PSI_ZERO;
   else if (psi == 1.0)
@@ -126,6 +133,26 @@ void GranSubModNormalSinter::coeffs_to_local()
   else
     psi_case = PSI_GENERAL;
   n_case = (n == 1.0 || n == 2.0 || n == 3.0) ? static_cast<int>(n) : 0;
+
+  using Fn = double (GranSubModNormalSinter::*)();
+  static constexpr Fn table[4][4] = {
+      {&GranSubModNormalSinter::contact_force_t<PSI_ZERO, 0>,
+       &GranSubModNormalSinter::contact_force_t<PSI_ZERO, 1>,
+       &GranSubModNormalSinter::contact_force_t<PSI_ZERO, 2>,
+       &GranSubModNormalSinter::contact_force_t<PSI_ZERO, 3>},
+      {&GranSubModNormalSinter::contact_force_t<PSI_ONE, 0>,
+       &GranSubModNormalSinter::contact_force_t<PSI_ONE, 1>,
+       &GranSubModNormalSinter::contact_force_t<PSI_ONE, 2>,
+       &GranSubModNormalSinter::contact_force_t<PSI_ONE, 3>},
+      {&GranSubModNormalSinter::contact_force_t<PSI_HALF, 0>,
+       &GranSubModNormalSinter::contact_force_t<PSI_HALF, 1>,
+       &GranSubModNormalSinter::contact_force_t<PSI_HALF, 2>,
+       &GranSubModNormalSinter::contact_force_t<PSI_HALF, 3>},
+      {&GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 0>,
+       &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 1>,
+       &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 2>,
+       &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 3>}};
+  contact_force = table[psi_case][n_case];
 }
 
 /* ----------------------------------------------------------------------
@@ -148,25 +175,23 @@ void GranSubModNormalSinter::mix_coeffs(double *icoeffs, double *jcoeffs)
 }
 
 /* ----------------------------------------------------------------------
-   k(delta_p) = k1 + (kcrit - k1) (delta_p / delta_p^crit)^psi, paper eq. 2
+   k(delta_p) = k1 + (kcrit - k1) (delta_p / delta_p^crit)^psi, paper eq. 2,
+   of x = delta_p / r_p (delta_p^crit = phi r_p). The force loop is
+   instantiated for each psi case and sintering exponent case (PSI, NS), so
+   that the common ones (psi = 1, n = 1 or 3) compile to plain arithmetic.
 ------------------------------------------------------------------------- */
 
-double GranSubModNormalSinter::stiffness(double delta_p, double rp) const
+template <int PSI> inline double GranSubModNormalSinter::stiffness(double x) const
 {
-  const double xi = delta_p / (phi * rp);
+  if (PSI == PSI_ZERO) return kcrit;
+  const double xi = x * inv_phi;
   double k;
-  switch (psi_case) {
-    case PSI_ZERO:
-      return kcrit;
-    case PSI_ONE:
-      k = k1 + dk * xi;
-      break;
-    case PSI_HALF:
-      k = k1 + dk * sqrt(xi);
-      break;
-    default:
-      k = k1 + dk * pow(xi, psi);
-  }
+  if (PSI == PSI_ONE)
+    k = k1 + dk * xi;
+  else if (PSI == PSI_HALF)
+    k = k1 + dk * sqrt(xi);
+  else
+    k = k1 + dk * pow(xi, psi);
   return (k < kcrit) ? k : kcrit;
 }
 
@@ -247,23 +272,25 @@ double GranSubModNormalSinter::cohesive_plastic_overlap(double delta, double dpc
    branch), then f_ep = k(delta_p) (delta - delta_p)
 ------------------------------------------------------------------------- */
 
-double GranSubModNormalSinter::elastoplastic_force(double delta, double rp, double &delta_p) const
+template <int PSI>
+inline double GranSubModNormalSinter::elastoplastic_force(double delta, double rp, double inv_rp,
+                                                          double &delta_p) const
 {
   const double dpc = phi * rp;
-  double f = stiffness(delta_p, rp) * (delta - delta_p);
+  double f = stiffness<PSI>(delta_p * inv_rp) * (delta - delta_p);
 
   if (f >= k1 * delta) {
     // on or above the virgin line k1 delta: plastic loading
     const double dl = loading_plastic_overlap(delta, dpc);
     if (dl > delta_p) {
       delta_p = dl;
-      f = stiffness(delta_p, rp) * (delta - delta_p);
+      f = stiffness<PSI>(delta_p * inv_rp) * (delta - delta_p);
     }
   } else if (f < -kc * delta) {
     // below the cohesive line -kc delta: the plastic overlap shrinks
     delta_p = cohesive_plastic_overlap(delta, dpc, delta_p);
     if (delta_p > dpc) delta_p = dpc;
-    f = stiffness(delta_p, rp) * (delta - delta_p);
+    f = stiffness<PSI>(delta_p * inv_rp) * (delta - delta_p);
   }
   return f;
 }
@@ -273,71 +300,71 @@ double GranSubModNormalSinter::elastoplastic_force(double delta, double rp, doub
    exact over a step of constant force, regular at delta_p = 0 for any n
 ------------------------------------------------------------------------- */
 
-double GranSubModNormalSinter::sinter_step(double delta_p, double rp, double fep, double dt) const
+template <int NS>
+inline double GranSubModNormalSinter::sinter_step(double delta_p, double rp, double inv_rp,
+                                                  double fep, double dt) const
 {
-  const double x = delta_p / rp;
+  const double x = delta_p * inv_rp;
   double u;
-  switch (n_case) {
-    case 1:
-      u = x;
-      break;
-    case 2:
-      u = x * x;
-      break;
-    case 3:
-      u = x * x * x;
-      break;
-    default:
-      u = pow(x, n);
-  }
-  u += dt * fep / (fa * tau_s);
+  if (NS == 1)
+    u = x;
+  else if (NS == 2)
+    u = x * x;
+  else if (NS == 3)
+    u = x * x * x;
+  else
+    u = pow(x, n);
+  u += dt * fep * inv_fa_tau;
   if (u <= 0.0) return 0.0;
   if (u >= phin) return phi * rp;
-  switch (n_case) {
-    case 1:
-      return rp * u;
-    case 2:
-      return rp * sqrt(u);
-    case 3:
-      return rp * cbrt(u);
-    default:
-      return rp * pow(u, invn);
-  }
+  if (NS == 1) return rp * u;
+  if (NS == 2) return rp * sqrt(u);
+  if (NS == 3) return rp * cbrt(u);
+  return rp * pow(u, invn);
 }
 
 /* ---------------------------------------------------------------------- */
 
 double GranSubModNormalSinter::calculate_forces()
 {
+  return (this->*contact_force)();
+}
+
+template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
+{
   // mirror image for walls: overlap 2 delta between spheres of radius R_eff
   const bool wall = (gm->contact_type != PAIR);
   const double scale = wall ? 2.0 : 1.0;
   const double rp = wall ? gm->Reff : 2.0 * gm->Reff;
+  const double inv_rp = 1.0 / rp;
   const double delta = scale * gm->delta;
   double *history = &gm->history[history_index];
   double delta_p = scale * history[0];
 
-  Fep = elastoplastic_force(delta, rp, delta_p);
+  Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
 
   // the force of this step uses delta_p; sintering moves it on for the next
   double delta_p_next = delta_p;
   if (gm->history_update) {
     // every contact is checked until one is too stiff for the time step:
-    // (STEPS dt)^2 > t_c^2 = pi^2 m_eff / (scale kcrit)
+    // (STEPS dt)^2 > t_c^2 = pi^2 m_eff / (scale kcrit), i.e. m_eff < scale meff_warn
     if (gm->dt != dt_warned) {
-      const double ndt = STEPS_PER_COLLISION * gm->dt;
-      if (ndt * ndt * scale * kcrit > MathConst::MY_PI * MathConst::MY_PI * gm->meff)
-        warn_timestep(gm->meff, scale);
+      if (gm->dt != dt_checked) {
+        const double ndt = STEPS_PER_COLLISION * gm->dt;
+        meff_warn = ndt * ndt * kcrit / (MathConst::MY_PI * MathConst::MY_PI);
+        dt_checked = gm->dt;
+      }
+      if (scale * meff_warn > gm->meff) warn_timestep(gm->meff, scale);
     }
-    if (tau_s > 0.0) delta_p_next = sinter_step(delta_p, rp, Fep, gm->dt);
-    history[0] = delta_p_next / scale;
-    history[1] = stiffness(delta_p_next, rp);
+    if (tau_s > 0.0) delta_p_next = sinter_step<NS>(delta_p, rp, inv_rp, Fep, gm->dt);
+    history[0] = wall ? 0.5 * delta_p_next : delta_p_next;
+    history[1] = stiffness<PSI>(delta_p_next * inv_rp);
   }
 
   // per-contact output: the state after this step, as single() sees it later
   if (gm->calculate_svector) {
-    gm->svector[index_svector] = delta_p_next / scale;
-    gm->svector[index_svector + 1] = stiffness(delta_p_next, rp);
+    gm->svector[index_svector] = wall ? 0.5 * delta_p_next : delta_p_next;
+    gm->svector[index_svector + 1] = stiffness<PSI>(delta_p_next * inv_rp);
     gm->svector[index_svector + 2] =
         neck_radius(gm->radi, (wall && gm->radj < 0.0) ? 0.0 : gm->radj, gm->delta);
   }

@@ -42,16 +42,26 @@ namespace Granular_NS {
 
    protected:
     double k1, kcrit, kc, phi, psi, fa, tau_s, n;    // coefficients
-    double dk, invn, phin, Fep;
+    double dk, invn, inv_phi, phin, inv_fa_tau, Fep;    // derived in coeffs_to_local()
     int psi_case, n_case;
-    double dt_warned;    // time step of the last warning (0: none yet)
+    double dt_warned;     // time step of the last warning (0: none yet)
+    double dt_checked;    // time step meff_warn was computed for
+    double meff_warn;     // m_eff below which a pair contact at kcrit gets < 10 steps
 
-    // the laws for two spheres at overlap delta with r_p = 2 R_eff:
+    // the force loop for one psi case and sintering exponent case, chosen in
+    // coeffs_to_local()
+    double (GranSubModNormalSinter::*contact_force)();
+    template <int PSI, int NS> double contact_force_t();
+
+    // the laws for two spheres at overlap delta with r_p = 2 R_eff (inv_rp = 1 / r_p):
     // f_ep = k(delta_p) (delta - delta_p) after the plastic branches update delta_p
-    double elastoplastic_force(double delta, double rp, double &delta_p) const;
+    template <int PSI>
+    double elastoplastic_force(double delta, double rp, double inv_rp, double &delta_p) const;
     // one sintering step of length dt at elasto-plastic force fep (paper eq. 4)
-    double sinter_step(double delta_p, double rp, double fep, double dt) const;
-    double stiffness(double delta_p, double rp) const;
+    template <int NS>
+    double sinter_step(double delta_p, double rp, double inv_rp, double fep, double dt) const;
+    // k(delta_p) of x = delta_p / r_p
+    template <int PSI> double stiffness(double x) const;
     double loading_plastic_overlap(double delta, double dpc) const;
     double cohesive_plastic_overlap(double delta, double dpc, double delta_p) const;
     void warn_timestep(double, double);

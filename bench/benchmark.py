@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""Speed of the sinter model: force cost, parallel speed-up, growth, time to solution.
+
+One invocation measures, on the machine it runs on:
+1. force cost on a frozen packing (bench/in.force, 1 rank, no time integration, so
+   every model sees the same contacts): LAMMPS's Pair time of pair_style granular
+   with sinter, with hooke (same stiffness, damping and tangential model), and of
+   pair_style gran/hooke/history; ratios sinter/hooke and sinter/classic;
+2. dynamics: the paper's 2178-particle layer sintering (examples/layer/in.sinter)
+   for a fixed number of steps on 1 and 2 ranks (processor grid * * 1):
+   atom-steps per second and the 2-rank speed-up;
+3. growth: weak scaling (2178 particles on 1 rank, 4356 on 2) and the cost per
+   atom-step on 2 ranks for 2178, 8712 and 34848 particles (the packing repeated
+   in x and y, bench/in.replicate);
+4. time to solution: the layer example's 180 s of sintering on 2 ranks,
+   extrapolated from 2. (--full runs it).
+It prints a table and writes OUT/bench.csv. Timings on a shared machine are
+noisy: the ratios are measured in the same invocation, one run after another.
+
+usage: benchmark.py [--lmp build/lmp] [--out bench/out] [--quick] [--full]
+"""
+import argparse
+import csv
+import os
+import platform
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(HERE)
+DT = 2.0e-4                      # examples/layer/in.sinter's time step
+SINTER_STEPS = round(180.0 / DT)  # the layer example: 180 s of sintering
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
+def lammps(lmp, np, inp, log, variables, cwd):
+    cmd = ([] if np == 1 else ["mpirun", "-np", str(np)]) + [lmp, "-in", inp, "-log", log, "-screen", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    t0 = time.time()
+    r = subprocess.run(cmd, cwd=cwd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if r.returncode != 0:
+        tail = open(os.path.join(cwd, log)).read()[-2000:] if os.path.exists(os.path.join(cwd, log)) else r.stdout
+        sys.exit(f"ERROR: {' '.join(cmd)} failed:\n{tail}")
+    return parse_log(os.path.join(cwd, log)), time.time() - t0
+
+
+def parse_log(path):
+    """Loop time, steps, atoms, ranks and the Pair time of the last run in a LAMMPS log."""
+    text = open(path).read()
+    loops = re.findall(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
+    pairs = re.findall(r"^Pair\s+\|\s+\S+\s+\|\s+(\S+)\s+\|", text, re.M)
+    loop, procs, steps, atoms = loops[-1]
+    return dict(loop=float(loop), procs=int(procs), steps=int(steps), atoms=int(atoms),
+                pair=float(pairs[-1]) if pairs else float("nan"))
+
+
+def machine():
+    cpu = "unknown CPU"
+    try:
+        for s in open("/proc/cpuinfo"):
+            if s.startswith("model name"):
+                cpu = s.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--lmp", default=os.path.join(TOP, "build", "lmp"))
+    ap.add_argument("--out", default=os.path.join(HERE, "out"))
+    ap.add_argument("--quick", action="store_true", help="a quarter of the steps (a smoke test)")
+    ap.add_argument("--full", action="store_true", help="also run the 180 s of sintering on 2 ranks")
+    a = ap.parse_args(argv)
+    lmp = os.path.abspath(a.lmp)
+    out = os.path.abspath(a.out)
+    os.makedirs(out, exist_ok=True)
+    pot = os.path.join(TOP, "potentials")
+    q = 4 if a.quick else 1
+    rows = []
+
+    def record(section, quantity, value, unit, note=""):
+        rows.append(dict(section=section, quantity=quantity, value=value, unit=unit, note=note))
+        print(f"  {quantity:<46} {value:>12.4g} {unit:<14} {note}", flush=True)
+
+    print(f"machine: {machine()}")
+    # the deposited packing (examples/layer's, or deposited here the same way)
+    base = os.path.join(TOP, "examples", "layer", "out", "layer_2178_4271.restart")
+    if not os.path.exists(base):
+        base = os.path.join(out, "layer_2178_4271.restart")
+        if not os.path.exists(base):
+            print("depositing the 2178-particle layer (examples/layer/in.deposit, 2 ranks) ...", flush=True)
+            lammps(lmp, 2, os.path.join(TOP, "examples", "layer", "in.deposit"), "log.deposit",
+                   dict(potentials=pot, natoms=2178, L=60e-6, seed=4271, restart=base, dt=1.5e-4), out)
+    packs = {2178: base}
+    for m, (mx, my) in {4356: (2, 1), 8712: (2, 2), 34848: (4, 4)}.items():
+        packs[m] = os.path.join(out, f"layer_{m}.restart")
+        if not os.path.exists(packs[m]):
+            lammps(lmp, 1, os.path.join(HERE, "in.replicate"), f"log.replicate_{m}",
+                   dict(potentials=pot, restart=base, mx=mx, my=my, out=packs[m]), out)
+
+    print("1. force cost, frozen 2178-particle packing, 1 rank")
+    nforce = 4000 // q
+    pair = {}
+    for model in ("sinter", "hooke", "classic"):
+        r, _ = lammps(lmp, 1, os.path.join(HERE, "in.force"), f"log.force_{model}",
+                      dict(potentials=pot, restart=base, model=model, steps=nforce), out)
+        pair[model] = r["pair"]
+        record("force", f"Pair time, {model}, {nforce} evaluations", r["pair"], "s")
+    record("force", "ratio sinter / hooke (pair granular)", pair["sinter"] / pair["hooke"], "", "goal <= 1.10")
+    record("force", "ratio sinter / gran/hooke/history", pair["sinter"] / pair["classic"], "")
+
+    def sinter_run(natoms, np, steps):
+        t_end = steps * DT
+        r, _ = lammps(lmp, np, os.path.join(TOP, "examples", "layer", "in.sinter"), f"log.sinter_{natoms}_{np}",
+                      dict(potentials=pot, restart=packs[natoms], t_end=t_end, every=t_end, dump_every=t_end,
+                           name=f"bench_{natoms}_{np}"), out)
+        return r
+
+    print("2. dynamics, 2178-particle layer sintering (n = 1)")
+    nsteps = 20000 // q
+    r1 = sinter_run(2178, 1, nsteps)
+    r2 = sinter_run(2178, 2, nsteps)
+    rate1 = r1["atoms"] * r1["steps"] / r1["loop"]
+    rate2 = r2["atoms"] * r2["steps"] / r2["loop"]
+    record("dynamics", f"atom-steps/s, 2178 particles, 1 rank", rate1, "1/s", f"{nsteps} steps")
+    record("dynamics", f"atom-steps/s, 2178 particles, 2 ranks", rate2, "1/s", f"{nsteps} steps")
+    record("dynamics", "speed-up 2 ranks / 1 rank", rate2 / rate1, "", "goal >= 1.8")
+
+    print("3. growth")
+    rw = sinter_run(4356, 2, nsteps)
+    eff = (r1["loop"] / r1["steps"]) / (rw["loop"] / rw["steps"])
+    record("growth", "weak scaling: time/step 2178 on 1 rank / 4356 on 2", eff, "", "1 = ideal")
+    cost = {}
+    for natoms, steps in ((2178, nsteps), (8712, nsteps // 4), (34848, nsteps // 16)):
+        r = r2 if natoms == 2178 else sinter_run(natoms, 2, steps)
+        cost[natoms] = 2 * r["loop"] / (r["atoms"] * r["steps"]) * 1e6
+        record("growth", f"core-us per atom-step, {natoms} particles, 2 ranks", cost[natoms], "us",
+               f"{r['steps']} steps")
+
+    print("4. time to solution, layer example (180 s of sintering, 2 ranks)")
+    est = SINTER_STEPS * 2178 / rate2
+    record("solution", "estimated from 2. (2 ranks)", est, "s", f"{SINTER_STEPS} steps")
+    if a.full:
+        r = sinter_run(2178, 2, SINTER_STEPS)
+        record("solution", "measured loop time (2 ranks)", r["loop"], "s", f"{SINTER_STEPS} steps")
+
+    path = os.path.join(out, "bench.csv")
+    with open(path, "w", newline="") as f:
+        f.write(f"# {machine()}; {time.strftime('%Y-%m-%d %H:%M')}\n")
+        w = csv.DictWriter(f, fieldnames=["section", "quantity", "value", "unit", "note"])
+        w.writeheader()
+        w.writerows(rows)
+    print(f"-> {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
