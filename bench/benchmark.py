@@ -17,13 +17,14 @@ One invocation measures, on the machine it runs on:
 It prints a table and writes OUT/bench.csv. Timings on a shared machine are
 noisy: the ratios are measured in the same invocation, one run after another.
 
-usage: benchmark.py [--lmp build/lmp] [--out bench/out] [--quick] [--full]
+usage: benchmark.py [--lmp build/lmp] [--out bench/out] [--quick] [--full] [--repeat 3] [--instructions]
 """
 import argparse
 import csv
 import os
 import platform
 import re
+import statistics
 import subprocess
 import sys
 import time
@@ -76,6 +77,9 @@ def main(argv=None):
     ap.add_argument("--out", default=os.path.join(HERE, "out"))
     ap.add_argument("--quick", action="store_true", help="a quarter of the steps (a smoke test)")
     ap.add_argument("--full", action="store_true", help="also run the 180 s of sintering on 2 ranks")
+    ap.add_argument("--repeat", type=int, default=3, help="interleaved repetitions of 1. and 2. (median)")
+    ap.add_argument("--instructions", action="store_true",
+                    help="also count the instructions of 1. with valgrind's callgrind (noise-free)")
     a = ap.parse_args(argv)
     lmp = os.path.abspath(a.lmp)
     out = os.path.abspath(a.out)
@@ -104,16 +108,36 @@ def main(argv=None):
             lammps(lmp, 1, os.path.join(HERE, "in.replicate"), f"log.replicate_{m}",
                    dict(potentials=pot, restart=base, mx=mx, my=my, out=packs[m]), out)
 
-    print("1. force cost, frozen 2178-particle packing, 1 rank")
+    print(f"1. force cost, frozen 2178-particle packing, 1 rank (median of {a.repeat} interleaved runs)")
     nforce = 4000 // q
-    pair = {}
-    for model in ("sinter", "hooke", "classic"):
-        r, _ = lammps(lmp, 1, os.path.join(HERE, "in.force"), f"log.force_{model}",
-                      dict(potentials=pot, restart=base, model=model, steps=nforce), out)
-        pair[model] = r["pair"]
-        record("force", f"Pair time, {model}, {nforce} evaluations", r["pair"], "s")
+    times = {m: [] for m in ("sinter", "hooke", "classic")}
+    for _ in range(a.repeat):
+        for model in times:
+            r, _ = lammps(lmp, 1, os.path.join(HERE, "in.force"), f"log.force_{model}",
+                          dict(potentials=pot, restart=base, model=model, steps=nforce), out)
+            times[model].append(r["pair"])
+    pair = {m: statistics.median(v) for m, v in times.items()}
+    for m in times:
+        record("force", f"Pair time, {m}, {nforce} evaluations", pair[m], "s",
+               f"min {min(times[m]):.4g}, max {max(times[m]):.4g}")
     record("force", "ratio sinter / hooke (pair granular)", pair["sinter"] / pair["hooke"], "", "goal <= 1.10")
     record("force", "ratio sinter / gran/hooke/history", pair["sinter"] / pair["classic"], "")
+    if a.instructions:
+        ir = {}
+        for model in times:
+            cg = os.path.join(out, f"callgrind.{model}")
+            cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
+                   "--toggle-collect=LAMMPS_NS::PairGranular::compute(int, int)",
+                   "--toggle-collect=LAMMPS_NS::PairGranHookeHistory::compute(int, int)",
+                   lmp, "-in", os.path.join(HERE, "in.force"), "-log", "none", "-screen", "none",
+                   "-var", "potentials", pot, "-var", "restart", base, "-var", "model", model, "-var", "steps", "200"]
+            subprocess.run(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+            tot = subprocess.run(["callgrind_annotate", cg], stdout=subprocess.PIPE, text=True).stdout
+            ir[model] = int(re.search(r"([\d,]+) \(100.0%\)\s+PROGRAM TOTALS", tot).group(1).replace(",", ""))
+        record("force", "instructions in Pair, sinter / hooke (callgrind)", ir["sinter"] / ir["hooke"], "",
+               "deterministic")
+        record("force", "instructions in Pair, sinter / gran/hooke/history", ir["sinter"] / ir["classic"], "",
+               "deterministic")
 
     def sinter_run(natoms, np, steps):
         t_end = steps * DT
@@ -122,15 +146,32 @@ def main(argv=None):
                            name=f"bench_{natoms}_{np}"), out)
         return r
 
-    print("2. dynamics, 2178-particle layer sintering (n = 1)")
+    print(f"2. dynamics, 2178-particle layer sintering (n = 1), median of {a.repeat} interleaved runs")
     nsteps = 20000 // q
-    r1 = sinter_run(2178, 1, nsteps)
-    r2 = sinter_run(2178, 2, nsteps)
+    runs = {1: [], 2: []}
+    for _ in range(a.repeat):
+        for np in (1, 2):
+            runs[np].append(sinter_run(2178, np, nsteps))
+    r1 = sorted(runs[1], key=lambda r: r["loop"])[len(runs[1]) // 2]
+    r2 = sorted(runs[2], key=lambda r: r["loop"])[len(runs[2]) // 2]
     rate1 = r1["atoms"] * r1["steps"] / r1["loop"]
     rate2 = r2["atoms"] * r2["steps"] / r2["loop"]
-    record("dynamics", f"atom-steps/s, 2178 particles, 1 rank", rate1, "1/s", f"{nsteps} steps")
-    record("dynamics", f"atom-steps/s, 2178 particles, 2 ranks", rate2, "1/s", f"{nsteps} steps")
+    record("dynamics", "atom-steps/s, 2178 particles, 1 rank", rate1, "1/s", f"{nsteps} steps")
+    record("dynamics", "atom-steps/s, 2178 particles, 2 ranks", rate2, "1/s", f"{nsteps} steps")
     record("dynamics", "speed-up 2 ranks / 1 rank", rate2 / rate1, "", "goal >= 1.8")
+    # what two cores of this machine give at best: two independent 1-rank runs at once
+    procs = []
+    for k in (0, 1):
+        cmd = [lmp, "-in", os.path.join(TOP, "examples", "layer", "in.sinter"), "-log", f"log.pair_of_runs_{k}",
+               "-screen", "none", "-var", "potentials", pot, "-var", "restart", base,
+               "-var", "t_end", str(nsteps * DT), "-var", "every", str(nsteps * DT),
+               "-var", "dump_every", str(nsteps * DT), "-var", "name", f"bench_pair_{k}"]
+        procs.append(subprocess.Popen(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL))
+    for p in procs:
+        p.wait()
+    both = [parse_log(os.path.join(out, f"log.pair_of_runs_{k}"))["loop"] for k in (0, 1)]
+    record("dynamics", "two 1-rank runs at once: throughput / one run", 2 * r1["loop"] / max(both), "",
+           "the most 2 ranks can gain here")
 
     print("3. growth")
     rw = sinter_run(4356, 2, nsteps)
@@ -150,6 +191,9 @@ def main(argv=None):
         r = sinter_run(2178, 2, SINTER_STEPS)
         record("solution", "measured loop time (2 ranks)", r["loop"], "s", f"{SINTER_STEPS} steps")
 
+    bad = [r["quantity"] for r in rows if not (r["value"] > 0.0 and r["value"] < float("inf"))]
+    if bad:
+        sys.exit(f"ERROR: benchmark figures that are not positive and finite: {bad}")
     path = os.path.join(out, "bench.csv")
     with open(path, "w", newline="") as f:
         f.write(f"# {machine()}; {time.strftime('%Y-%m-%d %H:%M')}\n")

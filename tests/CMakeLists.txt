@@ -65,3 +65,11 @@ add_test(NAME example_indentation
     bash ${PROJECT_SOURCE_DIR}/examples/indentation/test.sh $<TARGET_FILE:lmp>
     ${CMAKE_CURRENT_BINARY_DIR}/example_indentation)
 set_tests_properties(example_indentation PROPERTIES PROCESSORS 2)
+
+# the benchmark driver runs through (a quarter of the steps, one repetition) and
+# every figure it writes is positive and finite; speeds are not asserted here
+# (bench/README.md has the measured figures)
+add_test(NAME bench_smoke
+  COMMAND ${SINTER_PYTHON} ${PROJECT_SOURCE_DIR}/bench/benchmark.py --lmp $<TARGET_FILE:lmp>
+    --quick --repeat 1 --out ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke)
+set_tests_properties(bench_smoke PROPERTIES PROCESSORS 2)
