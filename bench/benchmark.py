@@ -15,9 +15,10 @@ One invocation measures, on the machine it runs on:
 4. time to solution: the layer example's 180 s of sintering on 2 ranks,
    extrapolated from 2. (--full runs it).
 It prints a table and writes OUT/bench.csv. Timings on a shared machine are
-noisy: the ratios are measured in the same invocation, one run after another.
+noisy, and the noise only adds time: 1. and 2. are repeated, interleaved, and
+the fastest run of each kind counts (the medians are printed as well).
 
-usage: benchmark.py [--lmp build/lmp] [--out bench/out] [--quick] [--full] [--repeat 3] [--instructions]
+usage: benchmark.py [--lmp build/lmp] [--out bench/out] [--quick] [--full] [--repeat 5] [--instructions]
 """
 import argparse
 import csv
@@ -77,7 +78,8 @@ def main(argv=None):
     ap.add_argument("--out", default=os.path.join(HERE, "out"))
     ap.add_argument("--quick", action="store_true", help="a quarter of the steps (a smoke test)")
     ap.add_argument("--full", action="store_true", help="also run the 180 s of sintering on 2 ranks")
-    ap.add_argument("--repeat", type=int, default=3, help="interleaved repetitions of 1. and 2. (median)")
+    ap.add_argument("--repeat", type=int, default=5,
+                    help="interleaved repetitions of 1. and 2. (the fastest counts)")
     ap.add_argument("--instructions", action="store_true",
                     help="also count the instructions of 1. with valgrind's callgrind (noise-free)")
     a = ap.parse_args(argv)
@@ -108,7 +110,7 @@ def main(argv=None):
             lammps(lmp, 1, os.path.join(HERE, "in.replicate"), f"log.replicate_{m}",
                    dict(potentials=pot, restart=base, mx=mx, my=my, out=packs[m]), out)
 
-    print(f"1. force cost, frozen 2178-particle packing, 1 rank (median of {a.repeat} interleaved runs)")
+    print(f"1. force cost, frozen 2178-particle packing, 1 rank (fastest of {a.repeat} interleaved runs)")
     nforce = 4000 // q
     times = {m: [] for m in ("sinter", "hooke", "classic")}
     for _ in range(a.repeat):
@@ -116,12 +118,15 @@ def main(argv=None):
             r, _ = lammps(lmp, 1, os.path.join(HERE, "in.force"), f"log.force_{model}",
                           dict(potentials=pot, restart=base, model=model, steps=nforce), out)
             times[model].append(r["pair"])
-    pair = {m: statistics.median(v) for m, v in times.items()}
+    pair = {m: min(v) for m, v in times.items()}
+    med = {m: statistics.median(v) for m, v in times.items()}
     for m in times:
         record("force", f"Pair time, {m}, {nforce} evaluations", pair[m], "s",
-               f"min {min(times[m]):.4g}, max {max(times[m]):.4g}")
-    record("force", "ratio sinter / hooke (pair granular)", pair["sinter"] / pair["hooke"], "", "goal <= 1.10")
-    record("force", "ratio sinter / gran/hooke/history", pair["sinter"] / pair["classic"], "")
+               f"median {med[m]:.4g}, max {max(times[m]):.4g}")
+    record("force", "ratio sinter / hooke (pair granular)", pair["sinter"] / pair["hooke"], "",
+           f"goal <= 1.10; of medians {med['sinter'] / med['hooke']:.3f}")
+    record("force", "ratio sinter / gran/hooke/history", pair["sinter"] / pair["classic"], "",
+           f"of medians {med['sinter'] / med['classic']:.3f}")
     if a.instructions:
         ir = {}
         for model in times:
@@ -139,47 +144,59 @@ def main(argv=None):
         record("force", "instructions in Pair, sinter / gran/hooke/history", ir["sinter"] / ir["classic"], "",
                "deterministic")
 
-    def sinter_run(natoms, np, steps):
+    def sinter_run(natoms, np, steps, repeat=1):
+        """the fastest of repeat runs of examples/layer/in.sinter"""
         t_end = steps * DT
-        r, _ = lammps(lmp, np, os.path.join(TOP, "examples", "layer", "in.sinter"), f"log.sinter_{natoms}_{np}",
-                      dict(potentials=pot, restart=packs[natoms], t_end=t_end, every=t_end, dump_every=t_end,
-                           name=f"bench_{natoms}_{np}"), out)
-        return r
+        best = None
+        for _ in range(repeat):
+            r, _ = lammps(lmp, np, os.path.join(TOP, "examples", "layer", "in.sinter"),
+                          f"log.sinter_{natoms}_{np}",
+                          dict(potentials=pot, restart=packs[natoms], t_end=t_end, every=t_end,
+                               dump_every=t_end, name=f"bench_{natoms}_{np}"), out)
+            best = r if best is None or r["loop"] < best["loop"] else best
+        return best
 
-    print(f"2. dynamics, 2178-particle layer sintering (n = 1), median of {a.repeat} interleaved runs")
+    print(f"2. dynamics, 2178-particle layer sintering (n = 1), fastest of {a.repeat} interleaved runs")
     nsteps = 20000 // q
     runs = {1: [], 2: []}
     for _ in range(a.repeat):
         for np in (1, 2):
             runs[np].append(sinter_run(2178, np, nsteps))
-    r1 = sorted(runs[1], key=lambda r: r["loop"])[len(runs[1]) // 2]
-    r2 = sorted(runs[2], key=lambda r: r["loop"])[len(runs[2]) // 2]
+    r1 = min(runs[1], key=lambda r: r["loop"])
+    r2 = min(runs[2], key=lambda r: r["loop"])
+    m1 = statistics.median(r["loop"] for r in runs[1])
+    m2 = statistics.median(r["loop"] for r in runs[2])
     rate1 = r1["atoms"] * r1["steps"] / r1["loop"]
     rate2 = r2["atoms"] * r2["steps"] / r2["loop"]
     record("dynamics", "atom-steps/s, 2178 particles, 1 rank", rate1, "1/s", f"{nsteps} steps")
     record("dynamics", "atom-steps/s, 2178 particles, 2 ranks", rate2, "1/s", f"{nsteps} steps")
-    record("dynamics", "speed-up 2 ranks / 1 rank", rate2 / rate1, "", "goal >= 1.8")
+    record("dynamics", "speed-up 2 ranks / 1 rank", rate2 / rate1, "",
+           f"goal >= 1.8; of medians {m1 / m2:.3f}")
     # what two cores of this machine give at best: two independent 1-rank runs at once
-    procs = []
-    for k in (0, 1):
-        cmd = [lmp, "-in", os.path.join(TOP, "examples", "layer", "in.sinter"), "-log", f"log.pair_of_runs_{k}",
-               "-screen", "none", "-var", "potentials", pot, "-var", "restart", base,
-               "-var", "t_end", str(nsteps * DT), "-var", "every", str(nsteps * DT),
-               "-var", "dump_every", str(nsteps * DT), "-var", "name", f"bench_pair_{k}"]
-        procs.append(subprocess.Popen(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL))
-    for p in procs:
-        p.wait()
-    both = [parse_log(os.path.join(out, f"log.pair_of_runs_{k}"))["loop"] for k in (0, 1)]
-    record("dynamics", "two 1-rank runs at once: throughput / one run", 2 * r1["loop"] / max(both), "",
+    best = 0.0
+    for rep in range(max(1, a.repeat // 2)):
+        procs = []
+        for k in (0, 1):
+            cmd = [lmp, "-in", os.path.join(TOP, "examples", "layer", "in.sinter"), "-log", f"log.pair_of_runs_{k}",
+                   "-screen", "none", "-var", "potentials", pot, "-var", "restart", base,
+                   "-var", "t_end", str(nsteps * DT), "-var", "every", str(nsteps * DT),
+                   "-var", "dump_every", str(nsteps * DT), "-var", "name", f"bench_pair_{k}"]
+            procs.append(subprocess.Popen(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL))
+        for p in procs:
+            p.wait()
+        both = [parse_log(os.path.join(out, f"log.pair_of_runs_{k}"))["loop"] for k in (0, 1)]
+        best = max(best, 2 * r1["loop"] / max(both))
+    record("dynamics", "two 1-rank runs at once: throughput / one run", best, "",
            "the most 2 ranks can gain here")
 
     print("3. growth")
-    rw = sinter_run(4356, 2, nsteps)
+    grow_rep = max(1, a.repeat // 2)
+    rw = sinter_run(4356, 2, nsteps, grow_rep)
     eff = (r1["loop"] / r1["steps"]) / (rw["loop"] / rw["steps"])
     record("growth", "weak scaling: time/step 2178 on 1 rank / 4356 on 2", eff, "", "1 = ideal")
     cost = {}
     for natoms, steps in ((2178, nsteps), (8712, nsteps // 4), (34848, nsteps // 16)):
-        r = r2 if natoms == 2178 else sinter_run(natoms, 2, steps)
+        r = r2 if natoms == 2178 else sinter_run(natoms, 2, steps, grow_rep)
         cost[natoms] = 2 * r["loop"] / (r["atoms"] * r["steps"]) * 1e6
         record("growth", f"core-us per atom-step, {natoms} particles, 2 ranks", cost[natoms], "us",
                f"{r['steps']} steps")
