@@ -134,24 +134,17 @@ void GranSubModNormalSinter::coeffs_to_local()
     psi_case = PSI_GENERAL;
   n_case = (n == 1.0 || n == 2.0 || n == 3.0) ? static_cast<int>(n) : 0;
 
-  using Fn = double (GranSubModNormalSinter::*)();
+  using S = GranSubModNormalSinter;
+  using Fn = double (S::*)();
   static constexpr Fn table[4][4] = {
-      {&GranSubModNormalSinter::contact_force_t<PSI_ZERO, 0>,
-       &GranSubModNormalSinter::contact_force_t<PSI_ZERO, 1>,
-       &GranSubModNormalSinter::contact_force_t<PSI_ZERO, 2>,
-       &GranSubModNormalSinter::contact_force_t<PSI_ZERO, 3>},
-      {&GranSubModNormalSinter::contact_force_t<PSI_ONE, 0>,
-       &GranSubModNormalSinter::contact_force_t<PSI_ONE, 1>,
-       &GranSubModNormalSinter::contact_force_t<PSI_ONE, 2>,
-       &GranSubModNormalSinter::contact_force_t<PSI_ONE, 3>},
-      {&GranSubModNormalSinter::contact_force_t<PSI_HALF, 0>,
-       &GranSubModNormalSinter::contact_force_t<PSI_HALF, 1>,
-       &GranSubModNormalSinter::contact_force_t<PSI_HALF, 2>,
-       &GranSubModNormalSinter::contact_force_t<PSI_HALF, 3>},
-      {&GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 0>,
-       &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 1>,
-       &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 2>,
-       &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 3>}};
+      {&S::contact_force_t<PSI_ZERO, 0>, &S::contact_force_t<PSI_ZERO, 1>,
+       &S::contact_force_t<PSI_ZERO, 2>, &S::contact_force_t<PSI_ZERO, 3>},
+      {&S::contact_force_t<PSI_ONE, 0>, &S::contact_force_t<PSI_ONE, 1>,
+       &S::contact_force_t<PSI_ONE, 2>, &S::contact_force_t<PSI_ONE, 3>},
+      {&S::contact_force_t<PSI_HALF, 0>, &S::contact_force_t<PSI_HALF, 1>,
+       &S::contact_force_t<PSI_HALF, 2>, &S::contact_force_t<PSI_HALF, 3>},
+      {&S::contact_force_t<PSI_GENERAL, 0>, &S::contact_force_t<PSI_GENERAL, 1>,
+       &S::contact_force_t<PSI_GENERAL, 2>, &S::contact_force_t<PSI_GENERAL, 3>}};
   contact_force = table[psi_case][n_case];
 }
 

@@ -41,7 +41,7 @@ namespace Granular_NS {
     static double neck_radius(double r1, double r2, double delta);
 
    protected:
-    double k1, kcrit, kc, phi, psi, fa, tau_s, n;    // coefficients
+    double k1, kcrit, kc, phi, psi, fa, tau_s, n;       // coefficients
     double dk, invn, inv_phi, phin, inv_fa_tau, Fep;    // derived in coeffs_to_local()
     int psi_case, n_case;
     double dt_warned;     // time step of the last warning (0: none yet)
