@@ -38,16 +38,22 @@ ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
            OMPI_MCA_rmaps_base_oversubscribe="1")
 
 
-def lammps(lmp, np, inp, log, variables, cwd):
+def lammps_cmd(lmp, np, inp, log, variables):
+    """command line of a LAMMPS run (mpirun for np > 1) with -var settings"""
     cmd = ([] if np == 1 else ["mpirun", "-np", str(np)]) + [lmp, "-in", inp, "-log", log, "-screen", "none"]
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
-    t0 = time.time()
+    return cmd
+
+
+def lammps(lmp, np, inp, log, variables, cwd):
+    """run LAMMPS, stop with its log's tail on failure, return parse_log() of its log"""
+    cmd = lammps_cmd(lmp, np, inp, log, variables)
     r = subprocess.run(cmd, cwd=cwd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if r.returncode != 0:
         tail = open(os.path.join(cwd, log)).read()[-2000:] if os.path.exists(os.path.join(cwd, log)) else r.stdout
         sys.exit(f"ERROR: {' '.join(cmd)} failed:\n{tail}")
-    return parse_log(os.path.join(cwd, log)), time.time() - t0
+    return parse_log(os.path.join(cwd, log))
 
 
 def parse_log(path):
@@ -115,7 +121,7 @@ def main(argv=None):
     times = {m: [] for m in ("sinter", "hooke", "classic")}
     for _ in range(a.repeat):
         for model in times:
-            r, _ = lammps(lmp, 1, os.path.join(HERE, "in.force"), f"log.force_{model}",
+            r = lammps(lmp, 1, os.path.join(HERE, "in.force"), f"log.force_{model}",
                           dict(potentials=pot, restart=base, model=model, steps=nforce), out)
             times[model].append(r["pair"])
     pair = {m: min(v) for m, v in times.items()}
@@ -133,9 +139,9 @@ def main(argv=None):
             cg = os.path.join(out, f"callgrind.{model}")
             cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
                    "--toggle-collect=LAMMPS_NS::PairGranular::compute(int, int)",
-                   "--toggle-collect=LAMMPS_NS::PairGranHookeHistory::compute(int, int)",
-                   lmp, "-in", os.path.join(HERE, "in.force"), "-log", "none", "-screen", "none",
-                   "-var", "potentials", pot, "-var", "restart", base, "-var", "model", model, "-var", "steps", "200"]
+                   "--toggle-collect=LAMMPS_NS::PairGranHookeHistory::compute(int, int)"] + \
+                lammps_cmd(lmp, 1, os.path.join(HERE, "in.force"), "none",
+                           dict(potentials=pot, restart=base, model=model, steps=200))
             subprocess.run(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
             tot = subprocess.run(["callgrind_annotate", cg], stdout=subprocess.PIPE, text=True).stdout
             ir[model] = int(re.search(r"([\d,]+) \(100.0%\)\s+PROGRAM TOTALS", tot).group(1).replace(",", ""))
@@ -144,15 +150,19 @@ def main(argv=None):
         record("force", "instructions in Pair, sinter / gran/hooke/history", ir["sinter"] / ir["classic"], "",
                "deterministic")
 
+    in_sinter = os.path.join(TOP, "examples", "layer", "in.sinter")
+
+    def sinter_vars(natoms, steps, name):
+        """in.sinter for a number of steps, output only at the start and the end"""
+        t_end = steps * DT
+        return dict(potentials=pot, restart=packs[natoms], t_end=t_end, every=t_end, dump_every=t_end, name=name)
+
     def sinter_run(natoms, np, steps, repeat=1):
         """the fastest of repeat runs of examples/layer/in.sinter"""
-        t_end = steps * DT
         best = None
         for _ in range(repeat):
-            r, _ = lammps(lmp, np, os.path.join(TOP, "examples", "layer", "in.sinter"),
-                          f"log.sinter_{natoms}_{np}",
-                          dict(potentials=pot, restart=packs[natoms], t_end=t_end, every=t_end,
-                               dump_every=t_end, name=f"bench_{natoms}_{np}"), out)
+            r = lammps(lmp, np, in_sinter, f"log.sinter_{natoms}_{np}",
+                       sinter_vars(natoms, steps, f"bench_{natoms}_{np}"), out)
             best = r if best is None or r["loop"] < best["loop"] else best
         return best
 
@@ -177,10 +187,8 @@ def main(argv=None):
     for rep in range(max(1, a.repeat // 2)):
         procs = []
         for k in (0, 1):
-            cmd = [lmp, "-in", os.path.join(TOP, "examples", "layer", "in.sinter"), "-log", f"log.pair_of_runs_{k}",
-                   "-screen", "none", "-var", "potentials", pot, "-var", "restart", base,
-                   "-var", "t_end", str(nsteps * DT), "-var", "every", str(nsteps * DT),
-                   "-var", "dump_every", str(nsteps * DT), "-var", "name", f"bench_pair_{k}"]
+            cmd = lammps_cmd(lmp, 1, in_sinter, f"log.pair_of_runs_{k}",
+                             sinter_vars(2178, nsteps, f"bench_pair_{k}"))
             procs.append(subprocess.Popen(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL))
         for p in procs:
             p.wait()

@@ -132,7 +132,7 @@ void GranSubModNormalSinter::coeffs_to_local()
     psi_case = PSI_HALF;
   else
     psi_case = PSI_GENERAL;
-  n_case = (n == 1.0 || n == 2.0 || n == 3.0) ? static_cast<int>(n) : 0;
+  const int n_case = (n == 1.0 || n == 2.0 || n == 3.0) ? static_cast<int>(n) : 0;
 
   using S = GranSubModNormalSinter;
   using Fn = double (S::*)();

@@ -43,7 +43,7 @@ namespace Granular_NS {
    protected:
     double k1, kcrit, kc, phi, psi, fa, tau_s, n;       // coefficients
     double dk, invn, inv_phi, phin, inv_fa_tau, Fep;    // derived in coeffs_to_local()
-    int psi_case, n_case;
+    int psi_case;         // which closed form the plastic branches use
     double dt_warned;     // time step of the last warning (0: none yet)
     double dt_checked;    // time step meff_warn was computed for
     double meff_warn;     // m_eff below which a pair contact at kcrit gets < 10 steps
