@@ -5,10 +5,14 @@ One invocation measures, on the machine it runs on:
 1. force cost on a frozen packing (bench/in.force, 1 rank, no time integration, so
    every model sees the same contacts): LAMMPS's Pair time of pair_style granular
    with sinter, with hooke (same stiffness, damping and tangential model), and of
-   pair_style gran/hooke/history; ratios sinter/hooke and sinter/classic;
+   pair_style gran/hooke/history; ratios sinter/hooke and sinter/classic; the
+   same evaluations on 2 ranks give each model's speed-up on the same contacts;
 2. dynamics: the paper's 2178-particle layer sintering (examples/layer/in.sinter)
    for a fixed number of steps on 1 and 2 ranks (processor grid * * 1):
-   atom-steps per second and the 2-rank speed-up;
+   atom-steps per second and the 2-rank speed-up; for comparison, the throughput
+   of two independent 1-rank runs at once, LAMMPS's communication alone (the
+   frozen packing with pair_style zero) and the speed-up these two lead one to
+   expect;
 3. growth: weak scaling (2178 particles on 1 rank, 4356 on 2) and the cost per
    atom-step on 2 ranks for 2178, 8712 and 34848 particles (the packing repeated
    in x and y, bench/in.replicate);
@@ -16,7 +20,8 @@ One invocation measures, on the machine it runs on:
    extrapolated from 2. (--full runs it).
 It prints a table and writes OUT/bench.csv. Timings on a shared machine are
 noisy, and the noise only adds time: 1. and 2. are repeated, interleaved, and
-the fastest run of each kind counts (the medians are printed as well).
+the fastest run of each kind counts; the median of the ratios of runs of the
+same repetition is printed as well.
 
 usage: benchmark.py [--lmp build/lmp] [--out bench/out] [--quick] [--full] [--repeat 5] [--instructions]
 """
@@ -64,6 +69,12 @@ def parse_log(path):
     loop, procs, steps, atoms = loops[-1]
     return dict(loop=float(loop), procs=int(procs), steps=int(steps), atoms=int(atoms),
                 pair=float(pairs[-1]) if pairs else float("nan"))
+
+
+def paired(a, b):
+    """median of a[i] / b[i]: runs of one repetition ran back to back, so their
+    ratio is spared the machine's slow changes of speed"""
+    return statistics.median(x / y for x, y in zip(a, b))
 
 
 def machine():
@@ -116,23 +127,33 @@ def main(argv=None):
             lammps(lmp, 1, os.path.join(HERE, "in.replicate"), f"log.replicate_{m}",
                    dict(potentials=pot, restart=base, mx=mx, my=my, out=packs[m]), out)
 
-    print(f"1. force cost, frozen 2178-particle packing, 1 rank (fastest of {a.repeat} interleaved runs)")
+    print(f"1. force cost, frozen 2178-particle packing, 1 and 2 ranks (fastest of {a.repeat} interleaved runs)")
     nforce = 4000 // q
     times = {m: [] for m in ("sinter", "hooke", "classic")}
+    # the same evaluations on 2 ranks, interleaved with the 1-rank ones: the
+    # speed-up LAMMPS's own models reach on the same contacts
+    loops = {(m, np): [] for m in times for np in (1, 2)}
     for _ in range(a.repeat):
         for model in times:
-            r = lammps(lmp, 1, os.path.join(HERE, "in.force"), f"log.force_{model}",
-                          dict(potentials=pot, restart=base, model=model, steps=nforce), out)
-            times[model].append(r["pair"])
+            for np in (1, 2):
+                r = lammps(lmp, np, os.path.join(HERE, "in.force"), f"log.force_{model}_{np}",
+                           dict(potentials=pot, restart=base, model=model, steps=nforce), out)
+                loops[(model, np)].append(r["loop"])
+                if np == 1:
+                    times[model].append(r["pair"])
     pair = {m: min(v) for m, v in times.items()}
     med = {m: statistics.median(v) for m, v in times.items()}
     for m in times:
         record("force", f"Pair time, {m}, {nforce} evaluations", pair[m], "s",
                f"median {med[m]:.4g}, max {max(times[m]):.4g}")
     record("force", "ratio sinter / hooke (pair granular)", pair["sinter"] / pair["hooke"], "",
-           f"goal <= 1.10; of medians {med['sinter'] / med['hooke']:.3f}")
+           f"goal <= 1.10; median of paired runs {paired(times['sinter'], times['hooke']):.3f}")
     record("force", "ratio sinter / gran/hooke/history", pair["sinter"] / pair["classic"], "",
-           f"of medians {med['sinter'] / med['classic']:.3f}")
+           f"median of paired runs {paired(times['sinter'], times['classic']):.3f}")
+    for m in times:
+        record("force", f"speed-up 2 ranks / 1 rank, {m}, frozen packing",
+               min(loops[(m, 1)]) / min(loops[(m, 2)]), "",
+               f"median of paired runs {paired(loops[(m, 1)], loops[(m, 2)]):.3f}")
     if a.instructions:
         ir = {}
         for model in times:
@@ -168,23 +189,23 @@ def main(argv=None):
 
     print(f"2. dynamics, 2178-particle layer sintering (n = 1), fastest of {a.repeat} interleaved runs")
     nsteps = 20000 // q
+    # Each repetition runs, one after the other:
+    # - the layer on 1 and on 2 ranks;
+    # - two independent 1-rank runs at once: what the machine's two cores give
+    #   at best (their throughput over one run's);
+    # - the frozen packing with pair_style zero on 1 and 2 ranks: LAMMPS's
+    #   communication alone (same cutoff, ghosts and messages), as the extra
+    #   time per step on 2 ranks over half the 1-rank time.
+    # With those two, T2 = T1 / throughput + comm is the speed-up to expect of
+    # a balanced layer (not a bound: a 2-rank run holds half the atoms per
+    # core, two 1-rank runs all of them). All are sampled alike, so their
+    # fastest runs compare.
     runs = {1: [], 2: []}
+    pair_of_runs = []
+    zero = {1: [], 2: []}
     for _ in range(a.repeat):
         for np in (1, 2):
             runs[np].append(sinter_run(2178, np, nsteps))
-    r1 = min(runs[1], key=lambda r: r["loop"])
-    r2 = min(runs[2], key=lambda r: r["loop"])
-    m1 = statistics.median(r["loop"] for r in runs[1])
-    m2 = statistics.median(r["loop"] for r in runs[2])
-    rate1 = r1["atoms"] * r1["steps"] / r1["loop"]
-    rate2 = r2["atoms"] * r2["steps"] / r2["loop"]
-    record("dynamics", "atom-steps/s, 2178 particles, 1 rank", rate1, "1/s", f"{nsteps} steps")
-    record("dynamics", "atom-steps/s, 2178 particles, 2 ranks", rate2, "1/s", f"{nsteps} steps")
-    record("dynamics", "speed-up 2 ranks / 1 rank", rate2 / rate1, "",
-           f"goal >= 1.8; of medians {m1 / m2:.3f}")
-    # what two cores of this machine give at best: two independent 1-rank runs at once
-    best = 0.0
-    for rep in range(max(1, a.repeat // 2)):
         procs = []
         for k in (0, 1):
             cmd = lammps_cmd(lmp, 1, in_sinter, f"log.pair_of_runs_{k}",
@@ -192,10 +213,30 @@ def main(argv=None):
             procs.append(subprocess.Popen(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL))
         for p in procs:
             p.wait()
-        both = [parse_log(os.path.join(out, f"log.pair_of_runs_{k}"))["loop"] for k in (0, 1)]
-        best = max(best, 2 * r1["loop"] / max(both))
-    record("dynamics", "two 1-rank runs at once: throughput / one run", best, "",
-           "the most 2 ranks can gain here")
+        pair_of_runs.append(max(parse_log(os.path.join(out, f"log.pair_of_runs_{k}"))["loop"] for k in (0, 1)))
+        for np in (1, 2):
+            r = lammps(lmp, np, os.path.join(HERE, "in.force"), f"log.force_zero_{np}",
+                       dict(potentials=pot, restart=base, model="zero", steps=nsteps), out)
+            zero[np].append(r["loop"] / r["steps"])
+    r1 = min(runs[1], key=lambda r: r["loop"])
+    r2 = min(runs[2], key=lambda r: r["loop"])
+    rate1 = r1["atoms"] * r1["steps"] / r1["loop"]
+    rate2 = r2["atoms"] * r2["steps"] / r2["loop"]
+    record("dynamics", "atom-steps/s, 2178 particles, 1 rank", rate1, "1/s", f"{nsteps} steps")
+    record("dynamics", "atom-steps/s, 2178 particles, 2 ranks", rate2, "1/s", f"{nsteps} steps")
+    record("dynamics", "speed-up 2 ranks / 1 rank", rate2 / rate1, "",
+           f"goal >= 1.8; median of paired runs "
+           f"{paired([r['loop'] for r in runs[1]], [r['loop'] for r in runs[2]]):.3f}")
+    throughput = 2 * r1["loop"] / min(pair_of_runs)
+    record("dynamics", "two 1-rank runs at once: throughput / one run", throughput, "",
+           f"the machine's two cores; median of paired runs "
+           f"{paired([2 * r['loop'] for r in runs[1]], pair_of_runs):.3f}")
+    comm = min(zero[2]) - 0.5 * min(zero[1])
+    t1, t2 = r1["loop"] / r1["steps"], r2["loop"] / r2["steps"]
+    record("dynamics", "LAMMPS communication per step on 2 ranks", comm * 1e6, "us",
+           f"no forces; {comm / t2:.1%} of a 2-rank step")
+    record("dynamics", "expected: T1 / (T1 / throughput + communication)", t1 / (t1 / throughput + comm), "",
+           "from the machine's throughput and LAMMPS's communication")
 
     print("3. growth")
     grow_rep = max(1, a.repeat // 2)
