@@ -127,6 +127,7 @@ def main(argv=None):
             lammps(lmp, 1, os.path.join(HERE, "in.replicate"), f"log.replicate_{m}",
                    dict(potentials=pot, restart=base, mx=mx, my=my, out=packs[m]), out)
 
+    in_force = os.path.join(HERE, "in.force")
     print(f"1. force cost, frozen 2178-particle packing, 1 and 2 ranks (fastest of {a.repeat} interleaved runs)")
     nforce = 4000 // q
     times = {m: [] for m in ("sinter", "hooke", "classic")}
@@ -136,7 +137,7 @@ def main(argv=None):
     for _ in range(a.repeat):
         for model in times:
             for np in (1, 2):
-                r = lammps(lmp, np, os.path.join(HERE, "in.force"), f"log.force_{model}_{np}",
+                r = lammps(lmp, np, in_force, f"log.force_{model}_{np}",
                            dict(potentials=pot, restart=base, model=model, steps=nforce), out)
                 loops[(model, np)].append(r["loop"])
                 if np == 1:
@@ -161,7 +162,7 @@ def main(argv=None):
             cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
                    "--toggle-collect=LAMMPS_NS::PairGranular::compute(int, int)",
                    "--toggle-collect=LAMMPS_NS::PairGranHookeHistory::compute(int, int)"] + \
-                lammps_cmd(lmp, 1, os.path.join(HERE, "in.force"), "none",
+                lammps_cmd(lmp, 1, in_force, "none",
                            dict(potentials=pot, restart=base, model=model, steps=200))
             subprocess.run(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
             tot = subprocess.run(["callgrind_annotate", cg], stdout=subprocess.PIPE, text=True).stdout
@@ -212,10 +213,11 @@ def main(argv=None):
                              sinter_vars(2178, nsteps, f"bench_pair_{k}"))
             procs.append(subprocess.Popen(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL))
         for p in procs:
-            p.wait()
+            if p.wait() != 0:
+                sys.exit(f"ERROR: {' '.join(p.args)} failed (log.pair_of_runs_* in {out})")
         pair_of_runs.append(max(parse_log(os.path.join(out, f"log.pair_of_runs_{k}"))["loop"] for k in (0, 1)))
         for np in (1, 2):
-            r = lammps(lmp, np, os.path.join(HERE, "in.force"), f"log.force_zero_{np}",
+            r = lammps(lmp, np, in_force, f"log.force_zero_{np}",
                        dict(potentials=pot, restart=base, model="zero", steps=nsteps), out)
             zero[np].append(r["loop"] / r["steps"])
     r1 = min(runs[1], key=lambda r: r["loop"])
@@ -241,7 +243,7 @@ def main(argv=None):
     print("3. growth")
     grow_rep = max(1, a.repeat // 2)
     rw = sinter_run(4356, 2, nsteps, grow_rep)
-    eff = (r1["loop"] / r1["steps"]) / (rw["loop"] / rw["steps"])
+    eff = t1 / (rw["loop"] / rw["steps"])
     record("growth", "weak scaling: time/step 2178 on 1 rank / 4356 on 2", eff, "", "1 = ideal")
     cost = {}
     for natoms, steps in ((2178, nsteps), (8712, nsteps // 4), (34848, nsteps // 16)):

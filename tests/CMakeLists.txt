@@ -45,26 +45,23 @@ add_test(NAME lammps_tree_untouched
 # the post-processing tools (Frenkel, modified Frenkel)
 add_test(NAME tools_python COMMAND ${SINTER_PYTHON} ${PROJECT_SOURCE_DIR}/tools/test_tools.py)
 
-# a shortened layer (300 particles, 20 s, n = 1 and n = 3, 2 ranks)
-add_test(NAME example_layer
-  COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
-    bash ${PROJECT_SOURCE_DIR}/examples/layer/test.sh $<TARGET_FILE:lmp>
-    ${CMAKE_CURRENT_BINARY_DIR}/example_layer)
-set_tests_properties(example_layer PROPERTIES PROCESSORS 2)
-
 # compute indenter/force summed over 2 ranks gives the same figures
 add_test(NAME indenter_2ranks
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:test_indenter>)
 set_tests_properties(indenter_2ranks PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2)
 
-# a shortened indentation (300-particle layer sintered 10 and 40 s, 20 um tip
-# to 1 um depth, 2 ranks): force balance, zero force above the top surface,
-# force rising while loading, E_red larger after longer sintering
-add_test(NAME example_indentation
-  COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
-    bash ${PROJECT_SOURCE_DIR}/examples/indentation/test.sh $<TARGET_FILE:lmp>
-    ${CMAKE_CURRENT_BINARY_DIR}/example_indentation)
-set_tests_properties(example_indentation PROPERTIES PROCESSORS 2)
+# shortened examples on 2 ranks (examples/NAME/test.sh LMP OUTDIR):
+# - layer: 300 particles, 20 s, n = 1 and n = 3;
+# - indentation: a 300-particle layer sintered 10 and 40 s, a 20 um tip to
+#   1 um depth: force balance, zero force above the top surface, force rising
+#   while loading, E_red larger after longer sintering
+foreach(_ex layer indentation)
+  add_test(NAME example_${_ex}
+    COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+      bash ${PROJECT_SOURCE_DIR}/examples/${_ex}/test.sh $<TARGET_FILE:lmp>
+      ${CMAKE_CURRENT_BINARY_DIR}/example_${_ex})
+  set_tests_properties(example_${_ex} PROPERTIES PROCESSORS 2)
+endforeach()
 
 # the benchmark driver runs through (a quarter of the steps, one repetition) and
 # every figure it writes is positive and finite; speeds are not asserted here
