@@ -37,3 +37,30 @@ if(_done EQUAL -1)
     file(WRITE "${_gm}" "${_patched}")
   endif()
 endif()
+
+# fix neigh/history's write_restart() copies the contact history from the
+# neighbor list into the per-atom arrays (pre_exchange), because during a run
+# the list holds the current values. The write_restart *command* between two
+# runs has just remapped the atoms into the box and rebuilt the ghost atoms
+# (pbc, exchange, borders) without a new neighbor list, so the stale list's ghost
+# indices point at other atoms: contacts across periodic boundaries (and MPI
+# ranks) got the history of other pairs, or none, in the restart file and in the
+# run that continued in the same process. Between runs the per-atom arrays are
+# already current (post_run() copied them, and they move with their atoms), so
+# the copy is made during a run only.
+set(_nh "${LAMMPS_STAGE_DIR}/src/fix_neigh_history.cpp")
+file(READ "${_nh}" _text)
+set(_old "  // back into per-atom arrays prior to packing restart data\n\n  pre_exchange();\n")
+set(_new "  // back into per-atom arrays prior to packing restart data\n  // sinter: during a run only; between runs post_run() did it and the list is stale\n\n  if (update->whichflag) pre_exchange();\n")
+string(FIND "${_text}" "sinter: during a run only" _done)
+if(_done EQUAL -1)
+  string(REPLACE "${_old}" "${_new}" _patched "${_text}")
+  string(REPLACE "#include \"pair.h\"\n" "#include \"pair.h\"\n#include \"update.h\"\n" _patched "${_patched}")
+  if(_patched STREQUAL _text)
+    message(WARNING "fix_neigh_history.cpp: write_restart() not recognised; a write_restart "
+                    "command between runs may hand contacts across periodic boundaries the "
+                    "wrong history")
+  else()
+    file(WRITE "${_nh}" "${_patched}")
+  endif()
+endif()

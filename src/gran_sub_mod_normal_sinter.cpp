@@ -336,8 +336,6 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
 
   Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
 
-  // the force of this step uses delta_p; sintering moves it on for the next
-  double delta_p_next = delta_p;
   if (gm->history_update) {
     // every contact is checked until one is too stiff for the time step:
     // (STEPS dt)^2 > t_c^2 = pi^2 m_eff / (scale kcrit), i.e. m_eff < scale meff_warn
@@ -349,15 +347,23 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
       }
       if (scale * meff_warn > gm->meff) warn_timestep(gm->meff, scale);
     }
-    if (tau_s > 0.0) delta_p_next = sinter_step<NS>(delta_p, rp, inv_rp, Fep, gm->dt);
-    history[0] = wall ? 0.5 * delta_p_next : delta_p_next;
-    history[1] = stiffness<PSI>(delta_p_next * inv_rp);
+    // sintering moves delta_p on at the force of the branch update (eq. 4), and the
+    // step's force is that of the delta_p stored: the same force the setup of a
+    // following run (or a restart) recomputes from the history, so that a run split
+    // in two is one run. The branches are applied again to the sintered delta_p
+    // (a projection: a second call at the same delta changes nothing).
+    if (tau_s > 0.0) {
+      delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, gm->dt);
+      Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
+    }
+    history[0] = wall ? 0.5 * delta_p : delta_p;
+    history[1] = stiffness<PSI>(delta_p * inv_rp);
   }
 
-  // per-contact output: the state after this step, as single() sees it later
+  // per-contact output: the state of this step, as single() sees it later
   if (gm->calculate_svector) {
-    gm->svector[index_svector] = wall ? 0.5 * delta_p_next : delta_p_next;
-    gm->svector[index_svector + 1] = stiffness<PSI>(delta_p_next * inv_rp);
+    gm->svector[index_svector] = wall ? 0.5 * delta_p : delta_p;
+    gm->svector[index_svector + 1] = stiffness<PSI>(delta_p * inv_rp);
     gm->svector[index_svector + 2] =
         neck_radius(gm->radi, (wall && gm->radj < 0.0) ? 0.0 : gm->radj, gm->delta);
   }

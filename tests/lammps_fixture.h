@@ -90,8 +90,9 @@ inline std::string num(double v)
 
 // A small packing of overlapping spheres (radius 1, mass 1) on an sc lattice
 // of spacing 1.95, displaced at random, on a base wall and periodic in x and
-// y, sintering quickly (tau_s = 20) so that every branch of the law is
-// visited. Atoms are created one by one: their IDs do not depend on the
+// y, sintering quickly (tau_n = "tau_s n", by default "20 1") so that every
+// branch of the law is visited; damped = false: no velocity damping, normal or
+// tangential (all forces depend on positions and history only). Atoms are created one by one: their IDs do not depend on the
 // number of ranks. `system` builds it; `dynamics` holds what a restart file
 // does not (fixes, computes, neighbor and thermo settings).
 struct Packing {
@@ -99,7 +100,8 @@ struct Packing {
   double period;    // box length in x and y
 };
 
-inline Packing packing(const std::string &newton, const std::string &procs, int nxy, int nz)
+inline Packing packing(const std::string &newton, const std::string &procs, int nxy, int nz,
+                       const std::string &tau_n = "20 1", bool damped = true)
 {
   Packing p;
   p.period = 1.95 * nxy;
@@ -117,10 +119,12 @@ inline Packing packing(const std::string &newton, const std::string &procs, int 
       for (int i = 0; i < nxy; i++)
         p.system.push_back("create_atoms 1 single " + num(1.95 * i) + " " + num(1.95 * j) + " " +
                            num(1.95 * k) + " units box");
-  const std::string law = "sinter 100 5 1000 50 0.3 1 1 20 1 damping velocity tangential "
-                          "linear_history 40 0.5 0.5";
-  const std::string wall_law = "sinter 100 10 1000 50 0.3 1 1 20 1 damping velocity tangential "
-                               "linear_history 40 0.5 0.5";
+  const std::string rest =
+      std::string(" damping velocity tangential linear_history 40 ") + (damped ? "0.5" : "0") + " 0.5";
+  const std::string law = std::string("sinter 100 ") + (damped ? "5" : "0") + " 1000 50 0.3 1 1 " +
+      tau_n + rest;
+  const std::string wall_law = std::string("sinter 100 ") + (damped ? "10" : "0") +
+      " 1000 50 0.3 1 1 " + tau_n + rest;
   p.system.insert(p.system.end(),
                   {"set type 1 diameter 2.0", "set type 1 density 0.2387",
                    "displace_atoms all random 0.05 0.05 0.05 8271 units box", "pair_style granular",

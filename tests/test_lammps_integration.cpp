@@ -317,7 +317,7 @@ TEST(Consistency, NewtonOnOff)
 }
 
 // ---------------------------------------------------------------------------
-// a run continued from write_restart / read_restart matches the continuous one
+// a run split in two, or continued from write_restart / read_restart, is one run
 
 // Both runs are separate lmp processes, as users run them: LAMMPS 4 Jul 2026
 // names the pair's history fix after a process-wide pair instance counter, so
@@ -352,32 +352,69 @@ RunOutput run_lmp(const std::string &name, const std::vector<std::string> &lines
   return out;
 }
 
-TEST(Restart, MatchesContinuousRun)
+// One run of 1000 steps, the same split in two runs of 500, and 500 steps
+// written to a restart file and continued from it by another process give the
+// same trajectory, sintering on (n = 1 and 3), with wall contacts and contacts
+// across the periodic boundaries. Two things have to hold for that:
+// - the setup of the second run recomputes the forces from the stored history,
+//   so the step's force must be the force of the delta_p it stores;
+// - the write_restart command between runs must not scramble the history of
+//   contacts with ghost atoms (cmake/patch-lammps.cmake).
+// The packing is relaxed under a viscous drag first, and has no velocity
+// damping in the contact laws: the setup of a run recomputes velocity-dependent
+// forces at the full-step velocities instead of the half-step ones of the
+// step before, which LAMMPS does for every such force (its hooke model too) and
+// which this lively packing amplifies to 1e-7; on the quasi-static layer the
+// same is 1e-11 m = 1e-5 r for hooke and sinter alike (examples/layer/README.md).
+class SplitRun : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(SplitRun, EqualsOneRunAndRestartedRun)
 {
+  const std::string tau_n = GetParam();
   const std::string file = "sinter_restart_test.restart";
-  const auto p = serial_packing("on");
-  auto continuous = p.system;
-  continuous.insert(continuous.end(), p.dynamics.begin(), p.dynamics.end());
-  continuous.insert(continuous.end(), {"run 500", "write_restart " + file, "run 500"});
-  const auto cont = run_lmp("restart_continuous", continuous);
+  const auto p = packing("on", "1 1 1", 5, 4, tau_n, false);
+  auto one = p.system;
+  one.insert(one.end(), p.dynamics.begin(), p.dynamics.end());
+  one.insert(one.end(), {"fix drag all viscous 5", "run 1000", "unfix drag"});
+  auto split = one;
+  one.push_back("run 1000");
+  split.insert(split.end(), {"run 500", "write_restart " + file, "run 500"});
+  const auto single = run_lmp("run_single", one);
+  const auto twice = run_lmp("run_split", split);
 
   // the restarted script re-defines what a restart file does not hold (fixes,
   // computes, neighbor settings), but neither pair_style nor its coefficients
   auto continued = p.dynamics;
   continued.insert(continued.begin(), "read_restart " + file);
   continued.push_back("run 500");
-  const auto rest = run_lmp("restart_continued", continued);
-  ASSERT_EQ(cont.x.size(), 3u * 100u);    // 5 x 5 x 4 lattice sites
-  ASSERT_EQ(rest.x.size(), cont.x.size());
-  EXPECT_GT(cont.contacts, 200.0);
-  EXPECT_EQ(rest.contacts, cont.contacts);
-  EXPECT_NEAR(rest.neck, cont.neck, 1e-10 * cont.neck);
-  EXPECT_NEAR(rest.dp, cont.dp, 1e-10 * cont.dp);
-  report("restarted vs continuous: max position difference",
-         max_distance(cont.x, rest.x, PERIODIC));
-  EXPECT_LT(max_distance(cont.x, rest.x, PERIODIC), 1e-10);
+  const auto rest = run_lmp("run_restarted", continued);
   std::remove(file.c_str());
+
+  ASSERT_EQ(single.x.size(), 3u * 100u);    // 5 x 5 x 4 lattice sites
+  ASSERT_EQ(twice.x.size(), single.x.size());
+  ASSERT_EQ(rest.x.size(), single.x.size());
+  EXPECT_GT(single.contacts, 200.0);
+  report("tau_s n = " + tau_n + ": mean delta_p / r_p", single.dp);
+  EXPECT_GT(single.dp, 0.01) << "the packing must sinter";
+  EXPECT_LT(single.dp, 0.25) << "and not be fully sintered (phi = 0.3)";
+  for (const auto *other : {&twice, &rest}) {
+    EXPECT_EQ(other->contacts, single.contacts);
+    EXPECT_NEAR(other->neck, single.neck, 1e-8 * single.neck);
+    EXPECT_NEAR(other->dp, single.dp, 1e-8 * single.dp);
+  }
+  const double d_split = max_distance(single.x, twice.x, PERIODIC);
+  const double d_rest = max_distance(single.x, rest.x, PERIODIC);
+  report("tau_s n = " + tau_n + ": split vs one run, max position difference", d_split);
+  report("tau_s n = " + tau_n + ": restarted vs one run, max position difference", d_rest);
+  report("tau_s n = " + tau_n + ": restarted vs split run, max position difference",
+         max_distance(twice.x, rest.x, PERIODIC));
+  EXPECT_LT(d_split, 1e-8);    // measured: 1e-14
+  EXPECT_LT(d_rest, 1e-8);
+  EXPECT_LT(max_distance(twice.x, rest.x, PERIODIC), 1e-12) << "restart = split run exactly";
 }
+
+// tau_s n: mean delta_p / r_p of 0.05-0.1 at the end, below phi = 0.3
+INSTANTIATE_TEST_SUITE_P(Sintering, SplitRun, ::testing::Values("20 1", "2000 3"));
 
 // ---------------------------------------------------------------------------
 // extreme states stay finite
