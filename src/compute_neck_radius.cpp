@@ -10,6 +10,8 @@
 #include "compute_neck_radius.h"
 
 #include "atom.h"
+#include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -83,6 +85,12 @@ void ComputeNeckRadius::compute_vector()
   if (!pair || !pair->list || !pair->list->ilist)
     error->all(FLERR,
                "Compute neck/radius: pair granular has no neighbor list yet (before first run)");
+
+  // a fix that changes the box (fix press/berendsen, fix deform) rescales the owned
+  // atoms at the end of a step, and the ghost atoms follow only at the next step:
+  // bring them up to date, so that contacts with ghost atoms are measured in the
+  // same geometry as the others (and as a dump of the step shows it)
+  if (domain->box_change) comm->forward_comm();
 
   NeighList *list = pair->list;
   double **x = atom->x;

@@ -70,3 +70,14 @@ add_test(NAME bench_smoke
   COMMAND ${SINTER_PYTHON} ${PROJECT_SOURCE_DIR}/bench/benchmark.py --lmp $<TARGET_FILE:lmp>
     --quick --repeat 1 --out ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke)
 set_tests_properties(bench_smoke PROPERTIES PROCESSORS 2)
+
+# the thermo lines of a run.sh (with the remaining time) reach a pipe, a file and a
+# terminal while LAMMPS runs: a shortened layer run (300 particles, 12 s, a thermo
+# line every simulated second), each line time-stamped as it becomes readable
+add_test(NAME progress_live
+  COMMAND ${SINTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_progress.py
+    ${CMAKE_CURRENT_BINARY_DIR}/progress_live --
+    bash ${PROJECT_SOURCE_DIR}/examples/layer/run.sh --lmp $<TARGET_FILE:lmp>
+    --out ${CMAKE_CURRENT_BINARY_DIR}/progress_live --np 2 --natoms 300 --L 22e-6 --t-end 12
+    -- -var thermo_every 1 -var dump_every 12)
+set_tests_properties(progress_live PROPERTIES PROCESSORS 2)

@@ -18,8 +18,21 @@ normal force + f_a; the sintering rate is proportional to it):
   wall      sphere-wall contacts (as mirror pairs: delta_p = 2 delta_p,wall, r_p = r)
 
 usage: analyze_contacts.py NAME [--tau-s 666] [--fa 2.19e-7] [--kc 50] [--phi 0.2] [--dt 2e-4]
+
+With --controls, a table of several runs on the same packing (the layer's
+controls, examples/layer/README.md): for each run and each of --times, from
+NAME.csv and the dumps,
+  x/r_p / Frenkel, delta_p/r_p / (t/tau_s), mean f_ep/f_a, share of contacts in
+  tension (f_ep < f_a: the net normal force pulls), the layer's in-plane and
+  normal stress (tension > 0, pair virial over the layer's volume), the base
+  wall's in-plane traction (sum of |tangential force| over the wall contacts,
+  per wall contact, in f_a), the change in box width and in layer thickness
+  since t = 0, and the contacts gained and lost since t = 0.
+
+usage: analyze_contacts.py --controls NAME... [--times 20,60,120,180] [--csv-out FILE]
 """
 import argparse
+import os
 import sys
 
 import numpy as np
@@ -44,15 +57,77 @@ def snapshots(path):
             yield step, cols, rows.reshape(n, len(cols))
 
 
+def contact_states(name, dt, fa):
+    """{t: (contact keys, f_ep / f_a of each pair contact)} of every dumped time"""
+    states = {}
+    for step, cols, rows in snapshots(name + ".contacts"):
+        c = {col: rows[:, k] for k, col in enumerate(cols)}
+        i1, i2 = c["c_pid[1]"].astype(int), c["c_pid[2]"].astype(int)
+        keys = set(zip(np.minimum(i1, i2).tolist(), np.maximum(i1, i2).tolist()))
+        states[round(step * dt, 6)] = (keys, (c["c_pl[2]"] + fa) / fa)
+    return states
+
+
+def controls_table(names, times, tau_s, fa, dt, csv_out=None):
+    """the controls' table (see the module's doc); returns its rows"""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import frenkel
+    head = ["run", "t_s", "x_over_frenkel", "dp_over_free", "fep_over_fa", "tension_share",
+            "stress_inplane_pa", "stress_normal_pa", "wall_ft_per_contact_fa",
+            "box_width_change", "thickness_change", "contacts_gained", "contacts_lost"]
+    rows = []
+    for name in names:
+        d = np.atleast_1d(np.genfromtxt(name + ".csv", delimiter=",", names=True))
+        states = contact_states(name, dt, fa)
+        keys0 = states[0.0][0]
+        for t in times:
+            k = np.flatnonzero(np.isclose(d["t_s"], t))
+            if len(k) == 0 or t not in states:
+                continue
+            r = d[k[0]]
+            keys, fep = states[t]
+            rows.append([os.path.basename(name), t, r["x_over_rp"] / frenkel.frenkel(t, tau_s),
+                         r["deltap_over_rp"] / (t / tau_s), fep.mean(), (fep < 1.0).mean(),
+                         r["stress_inplane_pa"], r["stress_normal_pa"],
+                         r["wall_ft_n"] / max(r["wall_contacts"], 1) / fa,
+                         r["box_width_m"] / d["box_width_m"][0] - 1,
+                         r["thickness_m"] / d["thickness_m"][0] - 1,
+                         len(keys - keys0), len(keys0 - keys)])
+    print("| run | t (s) | x/r_p ÷ Frenkel | δ_p/r_p ÷ (t/τ_s) | mean f_ep/f_a | in tension "
+          "| σ in-plane (Pa) | σ normal (Pa) | wall Σ|F_t| per contact (f_a) | Δ width "
+          "| Δ thickness | gained | lost |")
+    print("|---" * len(head) + "|")
+    for r in rows:
+        print(f"| {r[0]} | {r[1]:g} | {r[2]:.3f} | {r[3]:.3f} | {r[4]:.3f} | {100 * r[5]:.0f} % "
+              f"| {r[6]:.3g} | {r[7]:.3g} | {r[8]:.3f} | {100 * r[9]:+.2f} % "
+              f"| {100 * r[10]:+.2f} % | {r[11]} | {r[12]} |")
+    if csv_out:
+        with open(csv_out, "w") as f:
+            f.write(",".join(head) + "\n")
+            for r in rows:
+                f.write(",".join([r[0]] + [f"{v:.6g}" for v in r[1:]]) + "\n")
+    return rows
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("name", help="run name: reads NAME.dump and NAME.contacts")
+    ap.add_argument("name", nargs="+", help="run name: reads NAME.dump and NAME.contacts")
+    ap.add_argument("--controls", action="store_true", help="the controls' table of the runs")
+    ap.add_argument("--times", default="20,60,120,180")
+    ap.add_argument("--csv-out")
     ap.add_argument("--tau-s", type=float, default=666.0)
     ap.add_argument("--fa", type=float, default=2.19e-7)
     ap.add_argument("--kc", type=float, default=50.0)
     ap.add_argument("--phi", type=float, default=0.2)
     ap.add_argument("--dt", type=float, default=2e-4)
     a = ap.parse_args(argv)
+    if a.controls:
+        controls_table(a.name, [float(t) for t in a.times.split(",")], a.tau_s, a.fa, a.dt,
+                       a.csv_out)
+        return 0
+    if len(a.name) != 1:
+        ap.error("one run name (or --controls)")
+    a.name = a.name[0]
 
     atoms = {s: (c, r) for s, c, r in snapshots(a.name + ".dump")}
     first = None

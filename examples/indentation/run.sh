@@ -63,7 +63,7 @@ done
 if [ ! -f "$layer/ts_$(step "$tmax").restart" ]; then
   echo "[indentation] sintering the layer for $tmax s (restart files every $every s) in $layer"
   bash "$top/examples/layer/run.sh" --lmp "$lmp" --out "$layer" --np "$np" --natoms "$natoms" --L "$L" \
-    --n 1 --t-end "$tmax" --name ts -- -var restart_every "$every" -var dump_every "$tmax" "$@"
+    --n 1 --setup substrate --t-end "$tmax" --name ts -- -var restart_every "$every" -var dump_every "$tmax" "$@"
 fi
 
 cd "$out"
@@ -75,7 +75,7 @@ for t in $ts; do
   run -in "$here/in.indent" -log "log.$name" -var potentials "$top/potentials" \
     -var restart "$layer/ts_$(step "$t").restart" -var name "$name" -var speed "$speed" \
     -var depth "$depth" -var pmax "$pmax" -var R "$radius" "$@" |
-    awk '/^ +Step/ {show = 1} show && /^ +[0-9]+ / {print; fflush()} /^Loop time/ {show = 0}'
+    bash "$top/tools/thermo_lines.sh"
   "$python" "$top/tools/indentation.py" depth "$name.txt" "${name}_start.dump" "${name}_fd.txt"
   zs=$(sed -n 's/.*z_s = \([^ ]*\) m:.*/\1/p' "${name}_fd.txt")
   "$python" "$top/tools/indentation.py" cut "${name}_deepest.dump" "$name.txt" "${name}_cut.png" \

@@ -5,10 +5,15 @@
 2. compute neck/radius equals the exact lens geometry of the dumped
    configuration (all pair contacts, minimum image in x and y, each once);
 3. surface sintering (n = 3, tau_s = 110 h) is ahead of viscous sintering
-   (n = 1, tau_s = 666 s) early on, as in the paper.
+   (n = 1, tau_s = 666 s) early on, as in the paper;
+4. on the same packing, each stress-free set-up (--stress-free CSV...) sinters
+   faster than the film held by its substrate (--constrained CSV): larger mean
+   x/r_p and delta_p/r_p at the end, a lower in-plane stress (tension), and a
+   box that shrank while the constrained one kept its width.
 
-usage: check_layer.py N1.csv N1.dump N3.csv
+usage: check_layer.py N1.csv N1.dump N3.csv [--constrained CSV --stress-free CSV...]
 """
+import argparse
 import sys
 
 import numpy as np
@@ -47,8 +52,45 @@ def lens_contacts(box, atoms):
     return np.array(necks), np.array(rps)
 
 
+def check_stress_free(constrained, stress_free):
+    """check 4: the stress-free set-ups sinter faster than the constrained film"""
+    ok = True
+    c = np.atleast_1d(np.genfromtxt(constrained, delimiter=",", names=True))
+    for path in stress_free:
+        f = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+        t = min(c["t_s"][-1], f["t_s"][-1])
+        val = {k: (np.interp(t, f["t_s"], f[k]), np.interp(t, c["t_s"], c[k]))
+               for k in ("x_over_rp", "deltap_over_rp", "stress_inplane_pa", "box_width_m")}
+        print(f"4. {path.split('/')[-1]} vs {constrained.split('/')[-1]} at {t:g} s: "
+              f"x/r_p {val['x_over_rp'][0]:.4f} vs {val['x_over_rp'][1]:.4f}, "
+              f"delta_p/r_p {val['deltap_over_rp'][0]:.4e} vs {val['deltap_over_rp'][1]:.4e}, "
+              f"in-plane stress {val['stress_inplane_pa'][0]:.3g} vs "
+              f"{val['stress_inplane_pa'][1]:.3g} Pa, box width change "
+              f"{val['box_width_m'][0] / f['box_width_m'][0] - 1:+.2e} vs "
+              f"{val['box_width_m'][1] / c['box_width_m'][0] - 1:+.2e}")
+        if not (val["x_over_rp"][0] > val["x_over_rp"][1] and
+                val["deltap_over_rp"][0] > val["deltap_over_rp"][1]):
+            print("   FAIL: the stress-free layer does not sinter faster than the constrained one")
+            ok = False
+        if not val["stress_inplane_pa"][0] < val["stress_inplane_pa"][1]:
+            print("   FAIL: the stress-free layer holds more in-plane tension")
+            ok = False
+        if not (val["box_width_m"][0] < f["box_width_m"][0] and
+                val["box_width_m"][1] == c["box_width_m"][0]):
+            print("   FAIL: the stress-free box did not shrink, or the constrained one changed")
+            ok = False
+    return ok
+
+
 def main():
-    n1_csv, n1_dump, n3_csv = sys.argv[1:4]
+    ap = argparse.ArgumentParser()
+    ap.add_argument("n1_csv")
+    ap.add_argument("n1_dump")
+    ap.add_argument("n3_csv")
+    ap.add_argument("--constrained")
+    ap.add_argument("--stress-free", nargs="+", default=[])
+    a = ap.parse_args()
+    n1_csv, n1_dump, n3_csv = a.n1_csv, a.n1_dump, a.n3_csv
     n1 = np.atleast_1d(np.genfromtxt(n1_csv, delimiter=",", names=True))
     n3 = np.atleast_1d(np.genfromtxt(n3_csv, delimiter=",", names=True))
     ok = True
@@ -79,6 +121,9 @@ def main():
     if not x3 > x1:
         print("   FAIL: n = 3 not ahead of n = 1 early on")
         ok = False
+
+    if a.constrained:
+        ok = check_stress_free(a.constrained, a.stress_free) and ok
 
     print("PASS" if ok else "FAIL")
     return 0 if ok else 1

@@ -10,13 +10,22 @@
 #   --tc-scale S     collision time / 5 ms, for deposition and sintering (default 1);
 #                    the time steps scale with it
 #   --dt DT          time step of the sintering run (default 2e-4 x tc-scale)
-#   --name NAME      run name (default layer_n<N>); extra -var settings after --
+#   --setup S        the layer during sintering (README.md, "The controls"):
+#                      free         box follows the in-plane stress to zero, frictionless
+#                                   (default: the paper's Figure 5)
+#                      substrate    box width fixed, friction (a film held by its
+#                                   substrate, as in the experiment)
+#                      stress-free  box follows the in-plane stress, friction
+#                      frictionless box width fixed, frictionless
+#   --name NAME      run name (default layer_n<N>, layer_n<N>_<S> for another set-up);
+#                    extra -var settings after --
 # Writes OUT/NAME.csv (time series), OUT/NAME.dump (trajectory), OUT/NAME.png
 # (picture), OUT/log.NAME and OUT/layer.png (x/r_p vs t with Frenkel curves).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
-lmp=$top/build/lmp out=$here/out np=2 n=1 t_end=180 natoms=2178 L=60e-6 seed=4271 name="" tc=1.0 dt_set=""
+default_setup=free
+lmp=$top/build/lmp out=$here/out np=2 n=1 t_end=180 natoms=2178 L=60e-6 seed=4271 name="" tc=1.0 dt_set="" setup=$default_setup
 while [ $# -gt 0 ]; do
   case "$1" in
     --lmp) lmp=$2; shift 2 ;;
@@ -30,11 +39,19 @@ while [ $# -gt 0 ]; do
     --name) name=$2; shift 2 ;;
     --tc-scale) tc=$2; shift 2 ;;
     --dt) dt_set=$2; shift 2 ;;
+    --setup) setup=$2; shift 2 ;;
     --) shift; break ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
-name=${name:-layer_n$n}
+case $setup in
+  free) setup_vars=(-var lateral free -var friction no) ;;
+  substrate) setup_vars=(-var lateral fixed -var friction yes) ;;
+  stress-free) setup_vars=(-var lateral free -var friction yes) ;;
+  frictionless) setup_vars=(-var lateral fixed -var friction no) ;;
+  *) echo "ERROR: unknown --setup $setup (free, substrate, stress-free or frictionless)" >&2; exit 2 ;;
+esac
+if [ "$setup" = "$default_setup" ]; then name=${name:-layer_n$n}; else name=${name:-layer_n${n}_$setup}; fi
 python=/usr/bin/python3
 case $lmp in */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac   # the scripts change folder
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -54,11 +71,12 @@ if [ ! -f "$restart" ]; then
     -var restart "$restart" -var tc_scale "$tc" -var dt "$dt_dep"
   grep "^deposited" log.deposit_$tag
 fi
-echo "[layer] sintering n = $n for $t_end s on $np rank(s) -> $out/$name.csv (progress: thermo every 10 s)"
+echo "[layer] sintering n = $n ($setup set-up) for $t_end s on $np rank(s) -> $out/$name.csv (progress: thermo lines)"
 start=$(date +%s)
 run -in "$here/in.sinter" -log log.$name -var potentials "$top/potentials" -var restart "$restart" \
-  -var n "$n" -var t_end "$t_end" -var name "$name" -var tc_scale "$tc" -var dt "$dt" "$@" |
-  awk '/^ +Step/ {show = 1} show && /^ +[0-9]+ / {print; fflush()} /^Loop time/ {print; show = 0}'
+  -var n "$n" -var t_end "$t_end" -var name "$name" -var tc_scale "$tc" -var dt "$dt" \
+  "${setup_vars[@]}" "$@" |
+  bash "$top/tools/thermo_lines.sh"
 echo "[layer] $name: $(( $(date +%s) - start )) s wall time"
 # Figure 5 from the standard runs (layer_n1, layer_n3) present, else from this run
 csvs=$(ls layer_n*.csv 2> /dev/null || echo "$name.csv")
