@@ -119,12 +119,12 @@ inline Packing packing(const std::string &newton, const std::string &procs, int 
       for (int i = 0; i < nxy; i++)
         p.system.push_back("create_atoms 1 single " + num(1.95 * i) + " " + num(1.95 * j) + " " +
                            num(1.95 * k) + " units box");
-  const std::string rest =
-      std::string(" damping velocity tangential linear_history 40 ") + (damped ? "0.5" : "0") + " 0.5";
-  const std::string law = std::string("sinter 100 ") + (damped ? "5" : "0") + " 1000 50 0.3 1 1 " +
-      tau_n + rest;
-  const std::string wall_law = std::string("sinter 100 ") + (damped ? "10" : "0") +
-      " 1000 50 0.3 1 1 " + tau_n + rest;
+  const std::string rest = std::string(" damping velocity tangential linear_history 40 ") +
+      (damped ? "0.5" : "0") + " 0.5";
+  const std::string law =
+      std::string("sinter 100 ") + (damped ? "5" : "0") + " 1000 50 0.3 1 1 " + tau_n + rest;
+  const std::string wall_law =
+      std::string("sinter 100 ") + (damped ? "10" : "0") + " 1000 50 0.3 1 1 " + tau_n + rest;
   p.system.insert(p.system.end(),
                   {"set type 1 diameter 2.0", "set type 1 density 0.2387",
                    "displace_atoms all random 0.05 0.05 0.05 8271 units box", "pair_style granular",

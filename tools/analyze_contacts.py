@@ -58,49 +58,65 @@ def snapshots(path):
 
 
 def contact_states(name, dt, fa):
-    """{t: (contact keys, f_ep / f_a of each pair contact)} of every dumped time"""
+    """{t: (contact keys, f_ep / f_a, x / r_p, delta_p / r_p of each pair contact)} of
+    every dumped time"""
+    atoms = {s: (c, r) for s, c, r in snapshots(name + ".dump")}
     states = {}
     for step, cols, rows in snapshots(name + ".contacts"):
         c = {col: rows[:, k] for k, col in enumerate(cols)}
         i1, i2 = c["c_pid[1]"].astype(int), c["c_pid[2]"].astype(int)
-        keys = set(zip(np.minimum(i1, i2).tolist(), np.maximum(i1, i2).tolist()))
-        states[round(step * dt, 6)] = (keys, (c["c_pl[2]"] + fa) / fa)
+        acols, arows = atoms[step]
+        radius = dict(zip(arows[:, acols.index("id")].astype(int),
+                          arows[:, acols.index("radius")]))
+        r1 = np.array([radius[i] for i in i1])
+        r2 = np.array([radius[i] for i in i2])
+        rp = 2 * r1 * r2 / (r1 + r2)
+        keys = list(zip(np.minimum(i1, i2).tolist(), np.maximum(i1, i2).tolist()))
+        states[round(step * dt, 6)] = (keys, (c["c_pl[2]"] + fa) / fa, c["c_pl[4]"] / rp,
+                                       c["c_pl[3]"] / rp)
     return states
 
 
-def controls_table(names, times, tau_s, fa, dt, csv_out=None):
+def controls_table(names, times, tau_s, fa, dt, phi=0.2, csv_out=None):
     """the controls' table (see the module's doc); returns its rows"""
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import frenkel
-    head = ["run", "t_s", "x_over_frenkel", "dp_over_free", "fep_over_fa", "tension_share",
-            "stress_inplane_pa", "stress_normal_pa", "wall_ft_per_contact_fa",
-            "box_width_change", "thickness_change", "contacts_gained", "contacts_lost"]
+    head = ["run", "t_s", "x_over_frenkel", "x_orig_over_frenkel", "dp_over_free",
+            "fep_over_fa", "tension_share", "full_share", "stress_inplane_pa",
+            "stress_normal_pa", "wall_ft_per_contact_fa", "box_width_change",
+            "thickness_change", "contacts_gained", "contacts_lost"]
     rows = []
     for name in names:
         d = np.atleast_1d(np.genfromtxt(name + ".csv", delimiter=",", names=True))
         states = contact_states(name, dt, fa)
-        keys0 = states[0.0][0]
+        keys0 = set(states[0.0][0])
         for t in times:
             k = np.flatnonzero(np.isclose(d["t_s"], t))
             if len(k) == 0 or t not in states:
                 continue
             r = d[k[0]]
-            keys, fep = states[t]
-            rows.append([os.path.basename(name), t, r["x_over_rp"] / frenkel.frenkel(t, tau_s),
-                         r["deltap_over_rp"] / (t / tau_s), fep.mean(), (fep < 1.0).mean(),
+            keys, fep, x_rp, dp_rp = states[t]
+            orig = np.array([key in keys0 for key in keys])
+            fr = float(frenkel.frenkel(t, tau_s))
+            rows.append([os.path.basename(name), t, r["x_over_rp"] / fr,
+                         x_rp[orig].mean() / fr, r["deltap_over_rp"] / (t / tau_s),
+                         fep.mean(), (fep < 1.0).mean(), (dp_rp >= phi * (1 - 1e-9)).mean(),
                          r["stress_inplane_pa"], r["stress_normal_pa"],
                          r["wall_ft_n"] / max(r["wall_contacts"], 1) / fa,
                          r["box_width_m"] / d["box_width_m"][0] - 1,
                          r["thickness_m"] / d["thickness_m"][0] - 1,
-                         len(keys - keys0), len(keys0 - keys)])
-    print("| run | t (s) | x/r_p ÷ Frenkel | δ_p/r_p ÷ (t/τ_s) | mean f_ep/f_a | in tension "
-          "| σ in-plane (Pa) | σ normal (Pa) | wall Σ|F_t| per contact (f_a) | Δ width "
-          "| Δ thickness | gained | lost |")
+                         len(set(keys) - keys0), len(keys0 - set(keys))])
+    print("free pair of the same law (elastic overlap f_a/k, cap phi) / Frenkel: " +
+          ", ".join(f"{t:g} s {float(frenkel.free_pair_neck(t, tau_s, phi=phi) / frenkel.frenkel(t, tau_s)):.3f}"
+                    for t in times))
+    print("| run | t (s) | x/r_p ÷ Frenkel | original contacts ÷ Frenkel | δ_p/r_p ÷ (t/τ_s) "
+          "| mean f_ep/f_a | in tension | fully sintered | σ in-plane (Pa) | σ normal (Pa) "
+          "| wall Σ\\|F_t\\| per contact (f_a) | Δ width | Δ thickness | gained | lost |")
     print("|---" * len(head) + "|")
     for r in rows:
-        print(f"| {r[0]} | {r[1]:g} | {r[2]:.3f} | {r[3]:.3f} | {r[4]:.3f} | {100 * r[5]:.0f} % "
-              f"| {r[6]:.3g} | {r[7]:.3g} | {r[8]:.3f} | {100 * r[9]:+.2f} % "
-              f"| {100 * r[10]:+.2f} % | {r[11]} | {r[12]} |")
+        print(f"| {r[0]} | {r[1]:g} | {r[2]:.3f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.3f} "
+              f"| {100 * r[6]:.0f} % | {100 * r[7]:.0f} % | {r[8]:.3g} | {r[9]:.3g} | {r[10]:.3f} "
+              f"| {100 * r[11]:+.2f} % | {100 * r[12]:+.2f} % | {r[13]} | {r[14]} |")
     if csv_out:
         with open(csv_out, "w") as f:
             f.write(",".join(head) + "\n")
@@ -123,7 +139,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     if a.controls:
         controls_table(a.name, [float(t) for t in a.times.split(",")], a.tau_s, a.fa, a.dt,
-                       a.csv_out)
+                       a.phi, a.csv_out)
         return 0
     if len(a.name) != 1:
         ap.error("one run name (or --controls)")

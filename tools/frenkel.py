@@ -31,6 +31,19 @@ def frenkel(t, tau_s):
     return np.sqrt(np.asarray(t, dtype=float) / tau_s)
 
 
+def free_pair_neck(t, tau_s, n=1.0, r=1.5e-6, k1=100.0, kcrit=400.0, phi=0.2, fa=2.19e-7,
+                   psi=1.0):
+    """x/r of two free equal spheres (radius r, r_p = r) of the sinter model at rest
+    (f_ep = f_a): delta_p/r_p = min((t/tau_s)^(1/n), phi), overlap delta = delta_p +
+    f_a/k(delta_p), and the neck of the lens, x^2 = delta (4 r - delta) / 4. It differs
+    from Frenkel by the elastic overlap f_a/k (above it early) and by the cap phi
+    (below it once t > phi^n tau_s). Defaults: potentials/ps_110C_r1.5um.lmp."""
+    dp = np.minimum((np.asarray(t, dtype=float) / tau_s) ** (1.0 / n), phi)
+    k = np.minimum(kcrit, k1 + (kcrit - k1) * (dp / phi) ** psi)
+    delta = dp * r + fa / k
+    return np.sqrt(delta * (4.0 * r - delta) / 4.0) / r
+
+
 def _dtheta_dt(theta, c):
     ct, st = math.cos(theta), math.sin(theta)
     return (c * 2.0 ** (-5.0 / 3.0) * ct * st * (2.0 - ct) ** (1.0 / 3.0)

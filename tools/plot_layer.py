@@ -4,7 +4,11 @@ one or more layer runs (CSV of examples/layer/in.sinter), with Frenkel and
 modified Frenkel for tau_s = 666 s, and the layer thickness against time.
 Prints the ratio simulation / Frenkel at the report times.
 
-usage: plot_layer.py [--out layer.png] [--tau-s 666] [--times 20,60,120,180] CSV...
+Curves given with --reference (reference results shipped with the example) are
+drawn thin and dashed, labelled "(reference)".
+
+usage: plot_layer.py [--out layer.png] [--tau-s 666] [--times 20,60,120,180]
+                     CSV... [--reference CSV]...
 """
 import argparse
 import os
@@ -34,6 +38,8 @@ def main(argv=None):
     ap.add_argument("--out", default="layer.png")
     ap.add_argument("--tau-s", type=float, default=666.0, help="tau_s of the Frenkel curves")
     ap.add_argument("--times", default="20,60,120,180")
+    ap.add_argument("--reference", action="append", default=[],
+                    help="a reference CSV, drawn dashed (may be repeated)")
     a = ap.parse_args(argv)
     times = [float(s) for s in a.times.split(",")]
 
@@ -45,13 +51,15 @@ def main(argv=None):
     t_max = 0.0
     print(f"ratio of mean x/r_p to Frenkel sqrt(t/{a.tau_s:g} s):")
     print("run".ljust(28) + "".join(f"{t:>9g} s" for t in times))
-    for path in a.csv:
+    runs = [(p, False) for p in a.csv] + [(p, True) for p in a.reference if os.path.exists(p)]
+    for path, ref in runs:
         d = read_csv(path)
         t = d["t_s"]
-        label = os.path.splitext(os.path.basename(path))[0]
+        label = os.path.splitext(os.path.basename(path))[0] + (" (reference)" if ref else "")
         t_max = max(t_max, t[-1])
-        ax1.plot(t, d["x_over_rp"], "o-", ms=3, label=label)
-        ax2.plot(t, d["thickness_m"] * 1e6, "o-", ms=3, label=label)
+        style = dict(ls="--", lw=1) if ref else dict(marker="o", ms=3)
+        ax1.plot(t, d["x_over_rp"], label=label, **style)
+        ax2.plot(t, d["thickness_m"] * 1e6, label=label, **style)
         ratios = []
         for ti in times:
             v = at(t, d["x_over_rp"], ti)

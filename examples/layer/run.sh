@@ -78,6 +78,11 @@ run -in "$here/in.sinter" -log log.$name -var potentials "$top/potentials" -var 
   "${setup_vars[@]}" "$@" |
   bash "$top/tools/thermo_lines.sh"
 echo "[layer] $name: $(( $(date +%s) - start )) s wall time"
-# Figure 5 from the standard runs (layer_n1, layer_n3) present, else from this run
+# Figure 5 from the layer runs present (layer_n*.csv), else from this run; the
+# reference runs of the two set-ups (examples/layer/reference) where not run here
 csvs=$(ls layer_n*.csv 2> /dev/null || echo "$name.csv")
-"$python" "$top/tools/plot_layer.py" --out layer.png $csvs
+refs=()
+for r in layer_n1 layer_n1_substrate; do
+  [ -f "$r.csv" ] || refs+=(--reference "$here/reference/$r.csv")
+done
+"$python" "$top/tools/plot_layer.py" --out layer.png $csvs "${refs[@]}"
