@@ -44,6 +44,31 @@ class FrenkelTest(unittest.TestCase):
         np.testing.assert_allclose(x1, x2, rtol=1e-8)
 
 
+class FreePairTest(unittest.TestCase):
+    """the free pair of the sinter model against the lens of its overlap"""
+
+    def test_lens_of_plastic_plus_elastic_overlap(self):
+        r, fa, k1, kcrit, phi, tau = 1.5e-6, 2.19e-7, 100.0, 400.0, 0.2, 666.0
+        t = np.array([20.0, 60.0])
+        x = frenkel.free_pair_neck(t, tau, r=r, k1=k1, kcrit=kcrit, phi=phi, fa=fa)
+        # textbook lens of two spheres of radius r at distance d = 2 r - delta
+        dp = t / tau
+        delta = dp * r + fa / (k1 + (kcrit - k1) * dp / phi)
+        d = 2 * r - delta
+        np.testing.assert_allclose(x, np.sqrt(r**2 - d**2 / 4) / r, rtol=1e-12)
+
+    def test_frenkel_without_elastic_overlap_and_cap(self):
+        t = np.array([1.0, 10.0, 60.0])
+        x = frenkel.free_pair_neck(t, 666.0, fa=1e-30, phi=0.99)
+        # x^2/r^2 = (t/tau) (1 - t/(4 tau)): Frenkel to O(t/tau)
+        np.testing.assert_allclose(x, frenkel.frenkel(t, 666.0) * np.sqrt(1 - t / (4 * 666.0)),
+                                   rtol=1e-12)
+
+    def test_capped_at_phi(self):
+        x = frenkel.free_pair_neck(np.array([150.0, 180.0]), 666.0)
+        self.assertEqual(x[0], x[1])    # both past phi tau_s = 133 s
+
+
 class ReducedModulusTest(unittest.TestCase):
     R = 63.5e-6    # the experiment's ruby sphere
 
