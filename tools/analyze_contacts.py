@@ -27,7 +27,9 @@ NAME.csv and the dumps,
   normal stress (tension > 0, pair virial over the layer's volume), the base
   wall's in-plane traction (sum of |tangential force| over the wall contacts,
   per wall contact, in f_a), the change in box width and in layer thickness
-  since t = 0, and the contacts gained and lost since t = 0.
+  since t = 0, and the contacts gained and lost since t = 0. All but the
+  stresses and wall forces (the CSV's, interpolated to t) come from the dumps
+  of time t, so the times are dump times (in.sinter's dump_every).
 
 usage: analyze_contacts.py --controls NAME... [--times 20,60,120,180] [--csv-out FILE]
 """
@@ -57,10 +59,24 @@ def snapshots(path):
             yield step, cols, rows.reshape(n, len(cols))
 
 
+def box_widths(path):
+    """{step: box width in x} of a LAMMPS text dump"""
+    widths = {}
+    with open(path) as f:
+        for line in f:
+            if line.startswith("ITEM: TIMESTEP"):
+                step = int(f.readline())
+            elif line.startswith("ITEM: BOX BOUNDS"):
+                lo, hi = (float(v) for v in f.readline().split()[:2])
+                widths[step] = hi - lo
+    return widths
+
+
 def contact_states(name, dt, fa):
-    """{t: (contact keys, f_ep / f_a, x / r_p, delta_p / r_p of each pair contact)} of
-    every dumped time"""
+    """{t: (contact keys, f_ep / f_a, x / r_p, delta_p / r_p of each pair contact,
+    layer thickness 2 <z>, box width)} of every dumped time"""
     atoms = {s: (c, r) for s, c, r in snapshots(name + ".dump")}
+    widths = box_widths(name + ".dump")
     states = {}
     for step, cols, rows in snapshots(name + ".contacts"):
         c = {col: rows[:, k] for k, col in enumerate(cols)}
@@ -68,12 +84,13 @@ def contact_states(name, dt, fa):
         acols, arows = atoms[step]
         radius = dict(zip(arows[:, acols.index("id")].astype(int),
                           arows[:, acols.index("radius")]))
+        thickness = 2 * arows[:, acols.index("z")].mean()
         r1 = np.array([radius[i] for i in i1])
         r2 = np.array([radius[i] for i in i2])
         rp = 2 * r1 * r2 / (r1 + r2)
         keys = list(zip(np.minimum(i1, i2).tolist(), np.maximum(i1, i2).tolist()))
         states[round(step * dt, 6)] = (keys, (c["c_pl[2]"] + fa) / fa, c["c_pl[4]"] / rp,
-                                       c["c_pl[3]"] / rp)
+                                       c["c_pl[3]"] / rp, thickness, widths[step])
     return states
 
 
@@ -90,21 +107,23 @@ def controls_table(names, times, tau_s, fa, dt, phi=0.2, csv_out=None):
         d = np.atleast_1d(np.genfromtxt(name + ".csv", delimiter=",", names=True))
         states = contact_states(name, dt, fa)
         keys0 = set(states[0.0][0])
+        state0 = states[0.0]
         for t in times:
-            k = np.flatnonzero(np.isclose(d["t_s"], t))
-            if len(k) == 0 or t not in states:
+            if t not in states or t > d["t_s"][-1]:
                 continue
-            r = d[k[0]]
-            keys, fep, x_rp, dp_rp = states[t]
+            # contacts, necks, overlaps, thickness and width from the dumps of time t;
+            # stresses and wall forces from the CSV, interpolated to t
+            def csv(col):
+                return float(np.interp(t, d["t_s"], d[col]))
+            keys, fep, x_rp, dp_rp, thick, width = states[t]
             orig = np.array([key in keys0 for key in keys])
             fr = float(frenkel.frenkel(t, tau_s))
-            rows.append([os.path.basename(name), t, r["x_over_rp"] / fr,
-                         x_rp[orig].mean() / fr, r["deltap_over_rp"] / (t / tau_s),
-                         fep.mean(), (fep < 1.0).mean(), (dp_rp >= phi * (1 - 1e-9)).mean(),
-                         r["stress_inplane_pa"], r["stress_normal_pa"],
-                         r["wall_ft_n"] / max(r["wall_contacts"], 1) / fa,
-                         r["box_width_m"] / d["box_width_m"][0] - 1,
-                         r["thickness_m"] / d["thickness_m"][0] - 1,
+            rows.append([os.path.basename(name), t, x_rp.mean() / fr, x_rp[orig].mean() / fr,
+                         dp_rp.mean() / (t / tau_s), fep.mean(), (fep < 1.0).mean(),
+                         (dp_rp >= phi * (1 - 1e-9)).mean(), csv("stress_inplane_pa"),
+                         csv("stress_normal_pa"),
+                         csv("wall_ft_n") / max(csv("wall_contacts"), 1) / fa,
+                         width / state0[5] - 1, thick / state0[4] - 1,
                          len(set(keys) - keys0), len(keys0 - set(keys))])
     print("free pair of the same law (elastic overlap f_a/k, cap phi) / Frenkel: " +
           ", ".join(f"{t:g} s {float(frenkel.free_pair_neck(t, tau_s, phi=phi) / frenkel.frenkel(t, tau_s)):.3f}"

@@ -30,4 +30,12 @@ if bash "$here/run.sh" --lmp "$lmp" --out "$out" --setup loose > "$out/bad.log" 
   echo "FAIL run.sh --setup loose did not stop"; exit 1
 fi
 grep "^ERROR: unknown --setup" "$out/bad.log" || { echo "FAIL run.sh --setup: no ERROR line"; exit 1; }
+# an unstable barostat (time constant far too short) stops the run with an ERROR
+if "$lmp" -in "$here/in.sinter" -log none -var potentials "$here/../../potentials" \
+     -var restart "$out/layer_300_4271.restart" -var name "$out/bad" -var lateral free \
+     -var lateral_tau 0.0005 -var t_end 1 > "$out/bad.log" 2>&1; then
+  echo "FAIL lateral_tau 0.0005: the unstable barostat did not stop the run"; exit 1
+fi
+grep "^ERROR: Fix halt condition for fix-id barostat_unstable" "$out/bad.log" ||
+  { echo "FAIL lateral_tau 0.0005: no ERROR line"; cat "$out/bad.log"; exit 1; }
 echo "ok   bad set-up settings end in an ERROR"
