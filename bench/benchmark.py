@@ -175,9 +175,11 @@ def main(argv=None):
     in_sinter = os.path.join(TOP, "examples", "layer", "in.sinter")
 
     def sinter_vars(natoms, steps, name):
-        """in.sinter for a number of steps, output only at the start and the end"""
+        """in.sinter for a number of steps, output only at the start and the end; the film
+        held by its substrate (fixed box, friction), the set-up of bench/reference"""
         t_end = steps * DT
-        return dict(potentials=pot, restart=packs[natoms], t_end=t_end, every=t_end, dump_every=t_end, name=name)
+        return dict(potentials=pot, restart=packs[natoms], t_end=t_end, every=t_end, dump_every=t_end,
+                    name=name, lateral="fixed", friction="yes")
 
     def sinter_run(natoms, np, steps, repeat=1):
         """the fastest of repeat runs of examples/layer/in.sinter"""
