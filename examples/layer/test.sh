@@ -20,7 +20,7 @@ done
 # bad set-up settings end in an ERROR that names them
 for bad in "lateral loose" "friction maybe" "lateral_tau 0" "lateral_modulus -5"; do
   if "$lmp" -in "$here/in.sinter" -log none -var potentials "$here/../../potentials" \
-       -var restart "$out/layer_300_4271.restart" -var name "$out/bad" -var lateral free \
+       -var restart "$out/layer_300_4271.restart" -var name "$out/bad" \
        -var $bad > "$out/bad.log" 2>&1; then
     echo "FAIL -var $bad: in.sinter did not stop"; exit 1
   fi
@@ -32,7 +32,7 @@ fi
 grep "^ERROR: unknown --setup" "$out/bad.log" || { echo "FAIL run.sh --setup: no ERROR line"; exit 1; }
 # an unstable barostat (time constant far too short) stops the run with an ERROR
 if "$lmp" -in "$here/in.sinter" -log none -var potentials "$here/../../potentials" \
-     -var restart "$out/layer_300_4271.restart" -var name "$out/bad" -var lateral free \
+     -var restart "$out/layer_300_4271.restart" -var name "$out/bad" \
      -var lateral_tau 0.0005 -var t_end 1 > "$out/bad.log" 2>&1; then
   echo "FAIL lateral_tau 0.0005: the unstable barostat did not stop the run"; exit 1
 fi
