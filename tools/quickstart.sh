@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fresh machine to first result: install dependencies, build build/lmp, then run
 # the headline example: the paper's sintered layer (2178 PS particles, viscous
-# sintering n = 1, tau_s = 666 s, 180 s) on 2 MPI ranks, with Figure 5's plot.
+# sintering n = 1, tau_s = 666 s, 180 s; the box follows the in-plane stress and the
+# contacts are frictionless, as the paper's Figure 5) on 2 MPI ranks, with its plot.
 # Results: examples/layer/out/layer_n1.csv, layer.png, layer_n1.png, log.layer_n1
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
