@@ -360,19 +360,28 @@ RunOutput run_lmp(const std::string &name, const std::vector<std::string> &lines
 //   so the step's force must be the force of the delta_p it stores;
 // - the write_restart command between runs must not scramble the history of
 //   contacts with ghost atoms (cmake/patch-lammps.cmake).
-// The packing is relaxed under a viscous drag first, and has no velocity
-// damping in the contact laws: the setup of a run recomputes velocity-dependent
-// forces at the full-step velocities instead of the half-step ones of the
-// step before, which LAMMPS does for every such force (its hooke model too) and
-// which this lively packing amplifies to 1e-7; on the quasi-static layer the
-// same is 1e-11 m = 1e-5 r for hooke and sinter alike (examples/layer/README.md).
-class SplitRun : public ::testing::TestWithParam<const char *> {};
+// The packing is relaxed under a viscous drag first. Without velocity damping in
+// the contact laws (damped = false) all three agree to 1e-8. With it, the setup of
+// a run recomputes velocity-dependent forces at the full-step velocities instead
+// of the half-step ones of the step before, which LAMMPS does for every such
+// force (its hooke model too) and which this lively packing amplifies to 1e-7
+// (on the quasi-static layer: 1e-11 m = 1e-5 r for hooke and sinter alike,
+// examples/layer/README.md); the restarted run must then still equal the split
+// run exactly.
+struct SplitCase {
+  const char *tau_n;    // "tau_s n"
+  bool damped;
+};
+
+class SplitRun : public ::testing::TestWithParam<SplitCase> {};
 
 TEST_P(SplitRun, EqualsOneRunAndRestartedRun)
 {
-  const std::string tau_n = GetParam();
+  const std::string tau_n = GetParam().tau_n;
+  const bool damped = GetParam().damped;
+  const std::string what = "tau_s n = " + tau_n + (damped ? ", damped" : "") + ": ";
   const std::string file = "sinter_restart_test.restart";
-  const auto p = packing("on", "1 1 1", 5, 4, tau_n, false);
+  const auto p = packing("on", "1 1 1", 5, 4, tau_n, damped);
   auto one = p.system;
   one.insert(one.end(), p.dynamics.begin(), p.dynamics.end());
   one.insert(one.end(), {"fix drag all viscous 5", "run 1000", "unfix drag"});
@@ -394,27 +403,37 @@ TEST_P(SplitRun, EqualsOneRunAndRestartedRun)
   ASSERT_EQ(twice.x.size(), single.x.size());
   ASSERT_EQ(rest.x.size(), single.x.size());
   EXPECT_GT(single.contacts, 200.0);
-  report("tau_s n = " + tau_n + ": mean delta_p / r_p", single.dp);
+  report(what + "mean delta_p / r_p", single.dp);
   EXPECT_GT(single.dp, 0.01) << "the packing must sinter";
   EXPECT_LT(single.dp, 0.25) << "and not be fully sintered (phi = 0.3)";
+  const double d_split = max_distance(single.x, twice.x, PERIODIC);
+  const double d_rest = max_distance(single.x, rest.x, PERIODIC);
+  report(what + "split vs one run, max position difference", d_split);
+  report(what + "restarted vs one run, max position difference", d_rest);
+  report(what + "restarted vs split run, max position difference",
+         max_distance(twice.x, rest.x, PERIODIC));
+
+  // restart = split run exactly, damped or not
+  EXPECT_EQ(rest.contacts, twice.contacts);
+  EXPECT_NEAR(rest.neck, twice.neck, 1e-10 * twice.neck);
+  EXPECT_NEAR(rest.dp, twice.dp, 1e-10 * twice.dp);
+  EXPECT_LT(max_distance(twice.x, rest.x, PERIODIC), 1e-12) << "restart = split run exactly";
+  if (damped) return;
+
+  // = one run, where no velocity-dependent force is recomputed at a run's setup
   for (const auto *other : {&twice, &rest}) {
     EXPECT_EQ(other->contacts, single.contacts);
     EXPECT_NEAR(other->neck, single.neck, 1e-8 * single.neck);
     EXPECT_NEAR(other->dp, single.dp, 1e-8 * single.dp);
   }
-  const double d_split = max_distance(single.x, twice.x, PERIODIC);
-  const double d_rest = max_distance(single.x, rest.x, PERIODIC);
-  report("tau_s n = " + tau_n + ": split vs one run, max position difference", d_split);
-  report("tau_s n = " + tau_n + ": restarted vs one run, max position difference", d_rest);
-  report("tau_s n = " + tau_n + ": restarted vs split run, max position difference",
-         max_distance(twice.x, rest.x, PERIODIC));
-  EXPECT_LT(d_split, 1e-8);    // measured: 1e-14
+  EXPECT_LT(d_split, 1e-8);    // measured: 3e-14 (n = 1), 1e-9 (n = 3)
   EXPECT_LT(d_rest, 1e-8);
-  EXPECT_LT(max_distance(twice.x, rest.x, PERIODIC), 1e-12) << "restart = split run exactly";
 }
 
-// tau_s n: mean delta_p / r_p of 0.05-0.1 at the end, below phi = 0.3
-INSTANTIATE_TEST_SUITE_P(Sintering, SplitRun, ::testing::Values("20 1", "2000 3"));
+// mean delta_p / r_p at the end: 0.20 (n = 1) and 0.13 (n = 3), below phi = 0.3
+INSTANTIATE_TEST_SUITE_P(Sintering, SplitRun,
+                         ::testing::Values(SplitCase{"20 1", false}, SplitCase{"2000 3", false},
+                                           SplitCase{"20 1", true}));
 
 // ---------------------------------------------------------------------------
 // extreme states stay finite
