@@ -17,25 +17,24 @@ done
   --constrained "$out/layer_n1_substrate.csv" --stress-free "$out/layer_n1_stress-free.csv" \
   "$out/layer_n1.csv"
 
-# bad set-up settings end in an ERROR that names them
-for bad in "lateral loose" "friction maybe" "lateral_tau 0" "lateral_modulus -5"; do
+# bad set-up settings end in an ERROR that names them; an unstable barostat (time
+# constant far too short) stops the run with one
+while IFS='|' read -r bad message; do
   if "$lmp" -in "$here/in.sinter" -log none -var potentials "$here/../../potentials" \
-       -var restart "$out/layer_300_4271.restart" -var name "$out/bad" \
-       -var $bad > "$out/bad.log" 2>&1; then
-    echo "FAIL -var $bad: in.sinter did not stop"; exit 1
+       -var restart "$out/layer_300_4271.restart" -var name "$out/bad" -var t_end 1 \
+       $bad > "$out/bad.log" 2>&1; then
+    echo "FAIL $bad: in.sinter did not stop"; exit 1
   fi
-  grep "^ERROR: in.sinter" "$out/bad.log" || { echo "FAIL -var $bad: no ERROR line"; cat "$out/bad.log"; exit 1; }
-done
+  grep "^$message" "$out/bad.log" || { echo "FAIL $bad: no '$message'"; cat "$out/bad.log"; exit 1; }
+done <<'CASES'
+-var lateral loose|ERROR: in.sinter
+-var friction maybe|ERROR: in.sinter
+-var lateral_tau 0|ERROR: in.sinter
+-var lateral_modulus -5|ERROR: in.sinter
+-var lateral_tau 0.0005|ERROR: Fix halt condition for fix-id barostat_unstable
+CASES
 if bash "$here/run.sh" --lmp "$lmp" --out "$out" --setup loose > "$out/bad.log" 2>&1; then
   echo "FAIL run.sh --setup loose did not stop"; exit 1
 fi
 grep "^ERROR: unknown --setup" "$out/bad.log" || { echo "FAIL run.sh --setup: no ERROR line"; exit 1; }
-# an unstable barostat (time constant far too short) stops the run with an ERROR
-if "$lmp" -in "$here/in.sinter" -log none -var potentials "$here/../../potentials" \
-     -var restart "$out/layer_300_4271.restart" -var name "$out/bad" \
-     -var lateral_tau 0.0005 -var t_end 1 > "$out/bad.log" 2>&1; then
-  echo "FAIL lateral_tau 0.0005: the unstable barostat did not stop the run"; exit 1
-fi
-grep "^ERROR: Fix halt condition for fix-id barostat_unstable" "$out/bad.log" ||
-  { echo "FAIL lateral_tau 0.0005: no ERROR line"; cat "$out/bad.log"; exit 1; }
 echo "ok   bad set-up settings end in an ERROR"
