@@ -59,6 +59,12 @@ def snapshots(path):
             yield step, cols, rows.reshape(n, len(cols))
 
 
+def pair_radii(ids, radii, i1, i2):
+    """radii of the two atoms of each contact, from a dump's id and radius columns"""
+    radius = dict(zip(ids.astype(int), radii))
+    return np.array([radius[i] for i in i1]), np.array([radius[i] for i in i2])
+
+
 def box_widths(path):
     """{step: box width in x} of a LAMMPS text dump"""
     widths = {}
@@ -82,11 +88,8 @@ def contact_states(name, dt, fa):
         c = {col: rows[:, k] for k, col in enumerate(cols)}
         i1, i2 = c["c_pid[1]"].astype(int), c["c_pid[2]"].astype(int)
         acols, arows = atoms[step]
-        radius = dict(zip(arows[:, acols.index("id")].astype(int),
-                          arows[:, acols.index("radius")]))
+        r1, r2 = pair_radii(arows[:, acols.index("id")], arows[:, acols.index("radius")], i1, i2)
         thickness = 2 * arows[:, acols.index("z")].mean()
-        r1 = np.array([radius[i] for i in i1])
-        r2 = np.array([radius[i] for i in i2])
         rp = 2 * r1 * r2 / (r1 + r2)
         keys = list(zip(np.minimum(i1, i2).tolist(), np.maximum(i1, i2).tolist()))
         states[round(step * dt, 6)] = (keys, (c["c_pl[2]"] + fa) / fa, c["c_pl[4]"] / rp,
@@ -173,9 +176,7 @@ def main(argv=None):
         i1, i2 = c["c_pid[1]"].astype(int), c["c_pid[2]"].astype(int)
         acols, arows = atoms[step]
         ai = {name: arows[:, k] for k, name in enumerate(acols)}
-        radius = dict(zip(ai["id"].astype(int), ai["radius"]))
-        r1 = np.array([radius[i] for i in i1])
-        r2 = np.array([radius[i] for i in i2])
+        r1, r2 = pair_radii(ai["id"], ai["radius"], i1, i2)
         rp = 2 * r1 * r2 / (r1 + r2)
         fep = c["c_pl[2]"] + a.fa    # pair/local "force" is the normal force (N)
         dp = c["c_pl[3]"] / rp
