@@ -148,7 +148,7 @@ void ComputeNeckRadius::compute_vector()
 
       if (firstvalue) {
         GranularModel *model = pair->models_list[pair->types_indices[type[i]][type[j]]];
-        if (model->normal_model->name == "sinter") {
+        if (dynamic_cast<GranSubModNormalSinter *>(model->normal_model)) {    // sinter, sinter/wlf
           const double *history = &firstvalue[i][size_history * jj];
           sums[SUM_DP_RP] += history[model->normal_model->history_index] / rp;
         }

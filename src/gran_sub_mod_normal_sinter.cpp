@@ -36,7 +36,6 @@ using namespace LAMMPS_NS;
 using namespace Granular_NS;
 
 static constexpr int MAX_ITER = 100;
-static constexpr double NULL_COEFF = -1.0;    // what GranularModel stores for "NULL"
 static constexpr double STEPS_PER_COLLISION = 10.0;
 
 enum { PSI_ZERO, PSI_ONE, PSI_HALF, PSI_GENERAL };
@@ -80,6 +79,7 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   dt_checked = -1.0;
   meff_warn = 0.0;
   Fep = 0.0;
+  temperature_dependent = 0;
   contact_force = &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 0>;
 
   // delta_p and k are scalars: kept as they are when the owner of a pair flips
@@ -102,20 +102,20 @@ void GranSubModNormalSinter::coeffs_to_local()
   tau_s = coeffs[7];
   n = coeffs[8];
 
-  if (!(k1 > 0.0)) error->all(FLERR, "Illegal sinter normal model: k1 = {} must be > 0", k1);
+  if (!(k1 > 0.0)) error->all(FLERR, "Illegal {} normal model: k1 = {} must be > 0", name, k1);
   if (!(damp >= 0.0))
-    error->all(FLERR, "Illegal sinter normal model: eta_n0 = {} must be >= 0", damp);
+    error->all(FLERR, "Illegal {} normal model: eta_n0 = {} must be >= 0", name, damp);
   if (!(kcrit >= k1))
-    error->all(FLERR, "Illegal sinter normal model: kcrit = {} must be >= k1 = {}", kcrit, k1);
-  if (!(kc >= 0.0)) error->all(FLERR, "Illegal sinter normal model: kc = {} must be >= 0", kc);
+    error->all(FLERR, "Illegal {} normal model: kcrit = {} must be >= k1 = {}", name, kcrit, k1);
+  if (!(kc >= 0.0)) error->all(FLERR, "Illegal {} normal model: kc = {} must be >= 0", name, kc);
   if (!(phi > 0.0 && phi < 1.0))
-    error->all(FLERR, "Illegal sinter normal model: phi = {} must be in (0,1)", phi);
-  if (!(psi >= 0.0)) error->all(FLERR, "Illegal sinter normal model: psi = {} must be >= 0", psi);
-  if (!(fa > 0.0)) error->all(FLERR, "Illegal sinter normal model: fa = {} must be > 0", fa);
+    error->all(FLERR, "Illegal {} normal model: phi = {} must be in (0,1)", name, phi);
+  if (!(psi >= 0.0)) error->all(FLERR, "Illegal {} normal model: psi = {} must be >= 0", name, psi);
+  if (!(fa > 0.0)) error->all(FLERR, "Illegal {} normal model: fa = {} must be > 0", name, fa);
   if (!(tau_s > 0.0 || tau_s == NULL_COEFF))
-    error->all(FLERR, "Illegal sinter normal model: tau_s = {} must be > 0 (or NULL: no sintering)",
-               tau_s);
-  if (!(n > 0.0)) error->all(FLERR, "Illegal sinter normal model: n = {} must be > 0", n);
+    error->all(FLERR, "Illegal {} normal model: tau_s = {} must be > 0 (or NULL: no sintering)",
+               name, tau_s);
+  if (!(n > 0.0)) error->all(FLERR, "Illegal {} normal model: n = {} must be > 0", name, n);
 
   // constants of the inner loop
   dk = kcrit - k1;
@@ -149,6 +149,18 @@ void GranSubModNormalSinter::coeffs_to_local()
 }
 
 /* ----------------------------------------------------------------------
+   GranularModel computes the heat flow dq of a contact only for a heat
+   sub-model other than "none", but pair granular and fix wall/gran add dq to
+   the atoms' heatflow whenever a heat sub-model is given, "heat none" too
+   (LAMMPS 4 Feb 2025 and 4 Jul 2026): dq must start at zero
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::init()
+{
+  gm->dq = 0.0;
+}
+
+/* ----------------------------------------------------------------------
    geometric means as for LAMMPS's other models; psi and n are exponents of
    the laws and must agree; no sintering if either side has none
 ------------------------------------------------------------------------- */
@@ -157,9 +169,9 @@ void GranSubModNormalSinter::mix_coeffs(double *icoeffs, double *jcoeffs)
 {
   if (icoeffs[5] != jcoeffs[5] || icoeffs[8] != jcoeffs[8])
     error->all(FLERR,
-               "Cannot mix sinter normal models with different psi ({} vs {}) or n ({} vs {}): "
+               "Cannot mix {} normal models with different psi ({} vs {}) or n ({} vs {}): "
                "set pair_coeff I J explicitly",
-               icoeffs[5], jcoeffs[5], icoeffs[8], jcoeffs[8]);
+               name, icoeffs[5], jcoeffs[5], icoeffs[8], jcoeffs[8]);
   for (int i = 0; i < num_coeffs; i++) coeffs[i] = mix_geom(icoeffs[i], jcoeffs[i]);
   coeffs[5] = icoeffs[5];
   coeffs[8] = icoeffs[8];
@@ -289,13 +301,13 @@ inline double GranSubModNormalSinter::elastoplastic_force(double delta, double r
 }
 
 /* ----------------------------------------------------------------------
-   paper eq. 4 in u = (delta_p / r_p)^n:  du/dt = (f_ep / f_a) / tau_s,
+   paper eq. 4 in u = (delta_p / r_p)^n:  du/dt = (f_ep / f_a) / tau_s = f_ep rate,
    exact over a step of constant force, regular at delta_p = 0 for any n
 ------------------------------------------------------------------------- */
 
 template <int NS>
 inline double GranSubModNormalSinter::sinter_step(double delta_p, double rp, double inv_rp,
-                                                  double fep, double dt) const
+                                                  double fep, double rate, double dt) const
 {
   const double x = delta_p * inv_rp;
   double u;
@@ -307,7 +319,7 @@ inline double GranSubModNormalSinter::sinter_step(double delta_p, double rp, dou
     u = x * x * x;
   else
     u = pow(x, n);
-  u += dt * fep * inv_fa_tau;
+  u += dt * fep * rate;
   if (u <= 0.0) return 0.0;
   if (u >= phin) return phi * rp;
   if (NS == 1) return rp * u;
@@ -353,7 +365,8 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     // in two is one run. The branches are applied again to the sintered delta_p
     // (a projection: a second call at the same delta changes nothing).
     if (tau_s > 0.0) {
-      delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, gm->dt);
+      const double rate = temperature_dependent ? sintering_rate() : inv_fa_tau;
+      delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, rate, gm->dt);
       Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
     }
     history[0] = wall ? 0.5 * delta_p : delta_p;

@@ -33,12 +33,15 @@ namespace Granular_NS {
     GranSubModNormalSinter(class GranularModel *, class LAMMPS *);
     void coeffs_to_local() override;
     void mix_coeffs(double *, double *) override;
+    void init() override;
     double calculate_forces() override;
     void set_fncrit() override;
 
     // neck radius: radius of the circle in which two spheres (radii r1, r2, centre
     // distance r1 + r2 - delta) intersect; r2 = 0 stands for a flat wall
     static double neck_radius(double r1, double r2, double delta);
+
+    static constexpr double NULL_COEFF = -1.0;    // what GranularModel stores for "NULL"
 
    protected:
     double k1, kcrit, kc, phi, psi, fa, tau_s, n;       // coefficients
@@ -51,15 +54,21 @@ namespace Granular_NS {
     // the force loop for one psi case and sintering exponent case, chosen in
     // coeffs_to_local()
     double (GranSubModNormalSinter::*contact_force)();
+    // 1/(f_a tau_s) of the contact in gm, for models whose tau_s varies from contact to
+    // contact (temperature_dependent = 1: sinter/wlf); sinter uses inv_fa_tau itself
+    int temperature_dependent;
+    virtual double sintering_rate() { return inv_fa_tau; }
     template <int PSI, int NS> double contact_force_t();
 
     // the laws for two spheres at overlap delta with r_p = 2 R_eff (inv_rp = 1 / r_p):
     // f_ep = k(delta_p) (delta - delta_p) after the plastic branches update delta_p
     template <int PSI>
     double elastoplastic_force(double delta, double rp, double inv_rp, double &delta_p) const;
-    // one sintering step of length dt at elasto-plastic force fep (paper eq. 4)
+    // one sintering step of length dt at elasto-plastic force fep (paper eq. 4), with
+    // rate = 1/(f_a tau_s)
     template <int NS>
-    double sinter_step(double delta_p, double rp, double inv_rp, double fep, double dt) const;
+    double sinter_step(double delta_p, double rp, double inv_rp, double fep, double rate,
+                       double dt) const;
     // k(delta_p) of x = delta_p / r_p
     template <int PSI> double stiffness(double x) const;
     double loading_plastic_overlap(double delta, double dpc) const;

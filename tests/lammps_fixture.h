@@ -4,6 +4,7 @@
 #define SINTER_TEST_LAMMPS_FIXTURE_H
 
 #include "atom.h"
+#include "exceptions.h"
 #include "input.h"
 #include "lammps.h"
 #include "library.h"
@@ -32,6 +33,17 @@ inline void cmd(LAMMPS_NS::LAMMPS *lmp, const std::string &lines)
 inline void cmds(LAMMPS_NS::LAMMPS *lmp, const std::vector<std::string> &lines)
 {
   for (const auto &l : lines) lmp->input->one(l);
+}
+
+// the LAMMPS error message of a command ("" if it succeeded)
+inline std::string error_of(LAMMPS_NS::LAMMPS *lmp, const std::string &command)
+{
+  try {
+    cmd(lmp, command);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
 }
 
 // value of an equal-style expression (computes must be current: thermo them)
@@ -92,18 +104,30 @@ inline std::string num(double v)
 // of spacing 1.95, displaced at random, on a base wall and periodic in x and
 // y, sintering quickly (tau_n = "tau_s n", by default "20 1") so that every
 // branch of the law is visited; damped = false: no velocity damping, normal or
-// tangential (all forces depend on positions and history only). Atoms are created one by one: their IDs do not depend on the
-// number of ranks. `system` builds it; `dynamics` holds what a restart file
-// does not (fixes, computes, neighbor and thermo settings).
+// tangential (all forces depend on positions and history only). Atoms are
+// created one by one: their IDs do not depend on the number of ranks.
+// With a temperature (an atom-style expression, e.g. "400+8*sin(x)"), the model
+// is sinter/wlf with T_ref C1 C2 = WLF_PACKING, per-atom temperatures from fix
+// property/atom, no conduction (heat none), fix heat/flow to send them to ghost
+// atoms, and a base wall at T_ref.
+// `system` builds it; `restored` is what a restarted script issues right after
+// read_restart (fix property/atom, and pair_coeff with its heat sub-model);
+// `dynamics` holds the rest that a restart
+// file does not (fixes, computes, neighbor and thermo settings).
 struct Packing {
-  std::vector<std::string> system, dynamics;
+  std::vector<std::string> system, restored, dynamics;
   double period;    // box length in x and y
 };
 
+const std::string WLF_T_REF = "400";                    // the temperature packing: T_ref (K),
+const std::string WLF_PACKING = WLF_T_REF + " 4 60";    // T_ref C1 C2
+
 inline Packing packing(const std::string &newton, const std::string &procs, int nxy, int nz,
-                       const std::string &tau_n = "20 1", bool damped = true)
+                       const std::string &tau_n = "20 1", bool damped = true,
+                       const std::string &temperature = "")
 {
   Packing p;
+  const bool wlf = !temperature.empty();
   p.period = 1.95 * nxy;
   p.system = {"units si",
               "atom_style sphere",
@@ -114,42 +138,57 @@ inline Packing packing(const std::string &newton, const std::string &procs, int 
               "region box block 0 " + num(p.period) + " 0 " + num(p.period) + " -0.975 " +
                   num(1.95 * nz + 1.0),
               "create_box 1 box"};
+  if (wlf) p.system.push_back("fix temp all property/atom temperature heatflow");
   for (int k = 0; k < nz; k++)
     for (int j = 0; j < nxy; j++)
       for (int i = 0; i < nxy; i++)
         p.system.push_back("create_atoms 1 single " + num(1.95 * i) + " " + num(1.95 * j) + " " +
                            num(1.95 * k) + " units box");
+  const std::string model = wlf ? "sinter/wlf" : "sinter";
+  const std::string extra = wlf ? " " + WLF_PACKING : "";
+  const std::string heat = wlf ? " heat none" : "";
   const std::string rest = std::string(" damping velocity tangential linear_history 40 ") +
-      (damped ? "0.5" : "0") + " 0.5";
+      (damped ? "0.5" : "0") + " 0.5" + heat;
   const std::string law =
-      std::string("sinter 100 ") + (damped ? "5" : "0") + " 1000 50 0.3 1 1 " + tau_n + rest;
+      model + " 100 " + (damped ? "5" : "0") + " 1000 50 0.3 1 1 " + tau_n + extra + rest;
   const std::string wall_law =
-      std::string("sinter 100 ") + (damped ? "10" : "0") + " 1000 50 0.3 1 1 " + tau_n + rest;
+      model + " 100 " + (damped ? "10" : "0") + " 1000 50 0.3 1 1 " + tau_n + extra + rest;
   p.system.insert(p.system.end(),
                   {"set type 1 diameter 2.0", "set type 1 density 0.2387",
                    "displace_atoms all random 0.05 0.05 0.05 8271 units box", "pair_style granular",
                    "pair_coeff * * " + law});
+  if (wlf) {
+    p.system.insert(
+        p.system.end(),
+        {"variable temperature atom " + temperature, "set group all temperature v_temperature"});
+    // pair granular does not restore its heat sub-models from a restart file
+    p.restored = {"fix temp all property/atom temperature heatflow", "pair_coeff * * " + law};
+  }
+  const std::string wall_temperature = wlf ? " temperature " + WLF_T_REF : "";
   p.dynamics = {"fix wall all wall/gran granular " + wall_law + " zplane -0.95 " +
-                    num(1.95 * nz + 0.9),
+                    num(1.95 * nz + 0.9) + wall_temperature,
                 "fix 1 all nve/sphere",
                 "timestep 0.005",
                 "neighbor 0.3 bin",
                 "compute neck all neck/radius",
                 "thermo_style custom step c_neck[*]",
                 "thermo 100"};
+  if (wlf) p.dynamics.push_back("fix heat all heat/flow constant 1");
   return p;
 }
 
 // the contact model words of the tests: sinter with the given coefficients,
-// velocity damping, no tangential force
+// velocity damping, no tangential force; wlf = "T_ref C1 C2": sinter/wlf
 inline std::string sinter_model(double k1, double eta, double kcrit, double kc, double phi,
-                                double psi, double fa, const std::string &tau_s, double n)
+                                double psi, double fa, const std::string &tau_s, double n,
+                                const std::string &wlf = "")
 {
   char buf[512];
   snprintf(buf, sizeof(buf),
-           "sinter %.17g %.17g %.17g %.17g %.17g %.17g %.17g %s %.17g damping velocity "
+           "%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g %s %.17g%s%s damping velocity "
            "tangential linear_nohistory 0 0",
-           k1, eta, kcrit, kc, phi, psi, fa, tau_s.c_str(), n);
+           wlf.empty() ? "sinter" : "sinter/wlf", k1, eta, kcrit, kc, phi, psi, fa, tau_s.c_str(),
+           n, wlf.empty() ? "" : " ", wlf.c_str());
   return buf;
 }
 

@@ -1,4 +1,4 @@
-// Contact law of the sinter model, sintering off: two spheres at rest are
+// Contact law of the sinter and sinter/wlf models, sintering off: two spheres at rest are
 // placed along a prescribed overlap path (load, unload into cohesion, reload
 // past the old maximum and past the fully sintered limit, separate, touch
 // again) and the normal force LAMMPS computes is compared with the piecewise
@@ -106,46 +106,52 @@ TEST_P(ContactLaw, ForceFollowsPiecewiseLaw)
   Law law{1.0e3, 1.0e4, 5.0e2, 0.2, psi, 1.0, radius};
   const double dpc = law.phi * law.rp;
 
-  auto *lmp = open_lammps();
-  cmds(lmp,
-       {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
-        "region box block -3 5 -3 3 -3 3", "create_box 1 box", "create_atoms 1 single 0 0 0",
-        "create_atoms 1 single 2 0 0", "set type 1 diameter 2.0", "set type 1 density 1.0",
-        "velocity all set 0 0 0", "pair_style granular",
-        "pair_coeff * * " +
-            sinter_model(law.k1, 0.0, law.kcrit, law.kc, law.phi, psi, law.fa, "NULL", 1.0),
-        "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes", "timestep 1e-6", "thermo 1"});
+  // sinter, and sinter/wlf with sintering off (no temperature needed): the same law
+  for (const std::string wlf : {std::string(), WLF_PACKING}) {
+    auto *lmp = open_lammps();
+    cmds(lmp,
+         {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
+          "region box block -3 5 -3 3 -3 3", "create_box 1 box", "create_atoms 1 single 0 0 0",
+          "create_atoms 1 single 2 0 0", "set type 1 diameter 2.0", "set type 1 density 1.0",
+          "velocity all set 0 0 0", "pair_style granular",
+          "pair_coeff * * " +
+              sinter_model(law.k1, 0.0, law.kcrit, law.kc, law.phi, psi, law.fa, "NULL", 1.0, wlf),
+          "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes", "timestep 1e-6",
+          "thermo 1"});
 
-  long double dp_ref = 0.0L;
-  double max_err = 0.0, fscale = law.k1 * dpc;
-  int nbranch_coh = 0, nbranch_load = 0, nfull = 0;
-  for (double s : overlap_path()) {
-    const double delta = s * dpc;
-    cmd(lmp, "set atom 2 x " + num(2.0 * radius - delta));
-    cmd(lmp, "run 1 post no");
-    const double fn = -gather(lmp, "f", 3)[0];    // repulsive > 0 pushes atom 1 to -x
+    long double dp_ref = 0.0L;
+    double max_err = 0.0, fscale = law.k1 * dpc;
+    int nbranch_coh = 0, nbranch_load = 0, nfull = 0;
+    for (double s : overlap_path()) {
+      const double delta = s * dpc;
+      cmd(lmp, "set atom 2 x " + num(2.0 * radius - delta));
+      cmd(lmp, "run 1 post no");
+      const double fn = -gather(lmp, "f", 3)[0];    // repulsive > 0 pushes atom 1 to -x
 
-    double fref = 0.0;
-    if (delta > 0.0) {
-      const long double before = dp_ref;
-      fref = static_cast<double>(law.update(delta, dp_ref)) - law.fa;
-      if (dp_ref < before) nbranch_coh++;
-      if (dp_ref > before) nbranch_load++;
-      if (dp_ref >= dpc * (1 - 1e-12)) nfull++;
-    } else {
-      dp_ref = 0.0L;    // contact broken: history cleared
+      double fref = 0.0;
+      if (delta > 0.0) {
+        const long double before = dp_ref;
+        fref = static_cast<double>(law.update(delta, dp_ref)) - law.fa;
+        if (dp_ref < before) nbranch_coh++;
+        if (dp_ref > before) nbranch_load++;
+        if (dp_ref >= dpc * (1 - 1e-12)) nfull++;
+      } else {
+        dp_ref = 0.0L;    // contact broken: history cleared
+      }
+      const double err = std::fabs(fn - fref) / std::max(std::fabs(fref), 1e-3 * fscale);
+      max_err = std::max(max_err, err);
+      ASSERT_LT(err, 1e-6) << (wlf.empty() ? "sinter" : "sinter/wlf") << " psi " << psi
+                           << " delta/dpc " << s << " force " << fn << " expected " << fref;
     }
-    const double err = std::fabs(fn - fref) / std::max(std::fabs(fref), 1e-3 * fscale);
-    max_err = std::max(max_err, err);
-    ASSERT_LT(err, 1e-6) << "psi " << psi << " delta/dpc " << s << " force " << fn << " expected "
-                         << fref;
+    report(std::string(wlf.empty() ? "sinter" : "sinter/wlf") + " psi " + std::to_string(psi) +
+               ": max relative force error",
+           max_err);
+    // the path went through all branches of Figure 1
+    EXPECT_GT(nbranch_load, 10);
+    EXPECT_GT(nbranch_coh, 10);
+    if (psi > 0.0) EXPECT_GT(nfull, 10);
+    delete lmp;
   }
-  report("psi " + std::to_string(psi) + ": max relative force error", max_err);
-  // the path went through all branches of Figure 1
-  EXPECT_GT(nbranch_load, 10);
-  EXPECT_GT(nbranch_coh, 10);
-  if (psi > 0.0) EXPECT_GT(nfull, 10);
-  delete lmp;
 }
 
 // psi = 1, 1/2, 0 have closed forms in the model; 0.7 and 2 take its Newton

@@ -45,17 +45,6 @@ Packing serial_packing(const std::string &newton)
 
 const double PERIODIC[3] = {5 * 1.95, 5 * 1.95, 0.0};    // the packing's periodic box
 
-// the LAMMPS error message of a command ("" if it succeeded)
-std::string error_of(LAMMPS_NS::LAMMPS *lmp, const std::string &command)
-{
-  try {
-    cmd(lmp, command);
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    return e.what();
-  }
-  return "";
-}
-
 // the screen output of a command
 std::string screen_of(LAMMPS_NS::LAMMPS *lmp, const std::string &command)
 {
@@ -371,6 +360,7 @@ RunOutput run_lmp(const std::string &name, const std::vector<std::string> &lines
 struct SplitCase {
   const char *tau_n;    // "tau_s n"
   bool damped;
+  const char *temperature;    // "": sinter; else sinter/wlf at this per-atom temperature
 };
 
 class SplitRun : public ::testing::TestWithParam<SplitCase> {};
@@ -379,9 +369,11 @@ TEST_P(SplitRun, EqualsOneRunAndRestartedRun)
 {
   const std::string tau_n = GetParam().tau_n;
   const bool damped = GetParam().damped;
-  const std::string what = "tau_s n = " + tau_n + (damped ? ", damped" : "") + ": ";
+  const std::string temperature = GetParam().temperature;
+  const std::string what = "tau_s n = " + tau_n + (damped ? ", damped" : "") +
+      (temperature.empty() ? "" : ", sinter/wlf at T = " + temperature) + ": ";
   const std::string file = "sinter_restart_test.restart";
-  const auto p = packing("on", "1 1 1", 5, 4, tau_n, damped);
+  const auto p = packing("on", "1 1 1", 5, 4, tau_n, damped, temperature);
   auto one = p.system;
   one.insert(one.end(), p.dynamics.begin(), p.dynamics.end());
   one.insert(one.end(), {"fix drag all viscous 5", "run 1000", "unfix drag"});
@@ -394,6 +386,7 @@ TEST_P(SplitRun, EqualsOneRunAndRestartedRun)
   // the restarted script re-defines what a restart file does not hold (fixes,
   // computes, neighbor settings), but neither pair_style nor its coefficients
   auto continued = p.dynamics;
+  continued.insert(continued.begin(), p.restored.begin(), p.restored.end());
   continued.insert(continued.begin(), "read_restart " + file);
   continued.push_back("run 500");
   const auto rest = run_lmp("run_restarted", continued);
@@ -430,10 +423,20 @@ TEST_P(SplitRun, EqualsOneRunAndRestartedRun)
   EXPECT_LT(d_rest, 1e-8);
 }
 
-// mean delta_p / r_p at the end: 0.20 (n = 1) and 0.13 (n = 3), below phi = 0.3
+// mean delta_p / r_p at the end: 0.20 (n = 1) and 0.13 (n = 3), below phi = 0.3;
+// sinter/wlf: temperatures T_ref +- 8 K across the box (sintering 0.24 to 3 times as
+// fast as at T_ref), so that contacts at different temperatures cross the
+// periodic boundary and the restart must restore the per-atom temperatures. At a
+// uniform 400 K, sinter/wlf gives sinter's figures to the last digit. Undamped,
+// n = 3 is chaotic in this packing: split vs one run is 1.2e-9 for tau_s = 2000
+// and 2e-6 for 4000, sinter and sinter/wlf alike, and 4e-6 with the temperature
+// field; sinter/wlf n = 3 is therefore checked damped (restart = split run exactly)
 INSTANTIATE_TEST_SUITE_P(Sintering, SplitRun,
-                         ::testing::Values(SplitCase{"20 1", false}, SplitCase{"2000 3", false},
-                                           SplitCase{"20 1", true}));
+                         ::testing::Values(SplitCase{"20 1", false, ""},
+                                           SplitCase{"2000 3", false, ""},
+                                           SplitCase{"20 1", true, ""},
+                                           SplitCase{"40 1", false, "400+8*sin(2*PI*x/9.75)"},
+                                           SplitCase{"2000 3", true, "400+8*sin(2*PI*x/9.75)"}));
 
 // ---------------------------------------------------------------------------
 // extreme states stay finite

@@ -20,10 +20,11 @@ struct Result {
   double neck[5];
 };
 
-Result run_packing(MPI_Comm comm, const std::string &newton, const std::string &procs)
+Result run_packing(MPI_Comm comm, const std::string &newton, const std::string &procs,
+                   const std::string &temperature)
 {
   auto *lmp = open_lammps(comm);
-  const auto p = packing(newton, procs, 6, 3);
+  const auto p = packing(newton, procs, 6, 3, "20 1", true, temperature);
   cmds(lmp, p.system);
   cmds(lmp, p.dynamics);
   cmd(lmp, "run 1000");
@@ -41,30 +42,36 @@ int world_rank()
   return me;
 }
 
+// sinter, and sinter/wlf with temperatures T_ref +- 8 K across the box: contacts
+// with ghost atoms need the ghosts' temperatures (fix heat/flow sends them)
 TEST(Parallel, TwoRanksMatchOneRank)
 {
   int nprocs;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   ASSERT_EQ(nprocs, 2) << "run with mpirun -np 2";
 
-  const Result on2 = run_packing(MPI_COMM_WORLD, "on", "2 1 1");
-  const Result off2 = run_packing(MPI_COMM_WORLD, "off", "1 2 1");
+  for (const std::string temperature : {"", "400+8*sin(2*PI*(x+y)/11.7)"}) {
+    const std::string model = temperature.empty() ? "sinter" : "sinter/wlf";
+    const Result on2 = run_packing(MPI_COMM_WORLD, "on", "2 1 1", temperature);
+    const Result off2 = run_packing(MPI_COMM_WORLD, "off", "1 2 1", temperature);
 
-  MPI_Comm self;
-  MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
-  const Result on1 = run_packing(self, "on", "1 1 1");
-  MPI_Comm_free(&self);
+    MPI_Comm self;
+    MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
+    const Result on1 = run_packing(self, "on", "1 1 1", temperature);
+    MPI_Comm_free(&self);
 
-  EXPECT_GT(on1.neck[2], 200.0);    // contacts
-  EXPECT_GT(on1.neck[3], 0.05);     // mean delta_p / r_p: sintered
-  for (const Result *r : {&on2, &off2}) {
-    const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
-    report(std::string(r == &on2 ? "2 ranks newton on" : "2 ranks newton off") +
-               " vs 1 rank: max position difference",
-           max_distance(r->x, on1.x, periodic));
-    EXPECT_LT(max_distance(r->x, on1.x, periodic), 1e-10);
-    EXPECT_EQ(r->neck[2], on1.neck[2]);
-    for (int k : {0, 1, 3, 4}) EXPECT_NEAR(r->neck[k], on1.neck[k], 1e-10 * on1.neck[k]) << k;
+    EXPECT_GT(on1.neck[2], 200.0);    // contacts
+    EXPECT_GT(on1.neck[3], 0.05);     // mean delta_p / r_p: sintered
+    for (const Result *r : {&on2, &off2}) {
+      const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
+      report(model + (r == &on2 ? ", 2 ranks newton on" : ", 2 ranks newton off") +
+                 " vs 1 rank: max position difference",
+             max_distance(r->x, on1.x, periodic));
+      EXPECT_LT(max_distance(r->x, on1.x, periodic), 1e-10) << model;
+      EXPECT_EQ(r->neck[2], on1.neck[2]) << model;
+      for (int k : {0, 1, 3, 4})
+        EXPECT_NEAR(r->neck[k], on1.neck[k], 1e-10 * on1.neck[k]) << model << " " << k;
+    }
   }
 }
 
