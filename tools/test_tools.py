@@ -11,6 +11,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import frenkel  # noqa: E402
 import indentation  # noqa: E402
 import reduced_modulus  # noqa: E402
+import wlf  # noqa: E402
+from plot_heating import read_run  # noqa: E402
 
 
 class FrenkelTest(unittest.TestCase):
@@ -166,6 +168,53 @@ class IndentationGeometryTest(unittest.TestCase):
         zs = indentation.surface_height(self.box, atoms, 5e-6, 5e-6, disc=a, spacing=0.005e-6)
         exact = z + 2.0 / 3.0 * (r ** 3 - (r * r - a * a) ** 1.5) / (a * a)
         self.assertAlmostEqual(zs / exact, 1.0, delta=2e-4)
+
+
+class WLFTest(unittest.TestCase):
+    """the shift of sinter/wlf and the heating protocol of examples/heating"""
+
+    def test_parameter_file_is_ferry_rereferenced_to_110C(self):
+        # PS at T_g = 373.15 K: C1 = 13.7, C2 = 50 K (Ferry); the file's constants are
+        # the same shift referred to 383.15 K, where tau_s = 666 s
+        w = wlf.potentials()
+        C1, C2 = wlf.rereference(13.7, 50.0, 373.15, w["ps_Tref"])
+        self.assertAlmostEqual(w["ps_C1"], C1, delta=1e-4)
+        self.assertAlmostEqual(w["ps_C2"], C2, places=12)
+        self.assertEqual(w["ps_tau1"], 666.0)
+        self.assertEqual(w["ps_Tref"], 110.0 + wlf.KELVIN)
+
+    def test_rereferenced_shift_is_the_same_shift(self):
+        T = np.linspace(330.0, 420.0, 19)
+        C1, C2 = wlf.rereference(13.7, 50.0, 373.15, 383.15)
+        old = wlf.inverse_shift(T, 373.15, 13.7, 50.0) / wlf.inverse_shift(383.15, 373.15, 13.7, 50.0)
+        np.testing.assert_allclose(wlf.inverse_shift(T, 383.15, C1, C2), old, rtol=1e-12)
+
+    def test_no_sintering_at_or_below_divergence(self):
+        self.assertEqual(wlf.inverse_shift(323.15, 383.15, 11.4, 60.0), 0.0)
+        self.assertEqual(wlf.inverse_shift(300.0, 383.15, 11.4, 60.0), 0.0)
+        self.assertGreater(wlf.inverse_shift(330.0, 383.15, 11.4, 60.0), 0.0)
+
+    def test_equivalent_time_isothermal_and_ramp(self):
+        w = wlf.potentials()
+        # held at T_ref with a near-instant quench: t_eq = the hold
+        p = wlf.Protocol(w["ps_Tref"], w["ps_Tref"], 60.0, quench_rate=1e6)
+        self.assertAlmostEqual(p.equivalent_time(), 60.0, delta=1e-3)
+        # a ramp: t_eq = int dT / (rate a_T), by the temperature instead of the time
+        p = wlf.Protocol(363.15, 383.15, 0.0, rate=0.25, quench_rate=1e6)
+        T = np.linspace(363.15, 383.15, 400001)
+        f = wlf.inverse_shift(T, w["ps_Tref"], w["ps_C1"], w["ps_C2"])
+        self.assertAlmostEqual(p.equivalent_time() / (np.trapz(f, T) / 0.25), 1.0, delta=1e-6)
+        # at the end: T_end, to the round-off of quench_rate t (1e6 K/s x 80 s x 2e-16)
+        self.assertAlmostEqual(float(p.temperature(p.t_end)), p.T_end, delta=1e-7)
+
+    def test_read_run_drops_repeated_output_lines(self):
+        import tempfile
+        with tempfile.NamedTemporaryFile("w", suffix=".csv", delete=False) as f:
+            f.write("t_s,T_stage_C,thickness_m\n0,90,2\n2,90.5,1.9\n2,90.5,1.9\n4,91,1.8\n")
+        run = read_run(f.name)
+        os.remove(f.name)
+        np.testing.assert_array_equal(run["t_s"], [0, 2, 4])
+        np.testing.assert_allclose(run["thickness_change_pct"], [0, -5, -10])
 
 
 if __name__ == "__main__":

@@ -19,12 +19,15 @@
 #                      frictionless box width fixed, frictionless
 #   --name NAME      run name (default layer_n<N>, layer_n<N>_<S> for another set-up);
 #                    extra -var settings after --
+#   --deposit-only   deposit the packing (if OUT has none yet) and stop: for the
+#                    examples that start from this packing (examples/heating)
 # Writes OUT/NAME.csv (time series), OUT/NAME.dump (trajectory), OUT/NAME.png
 # (picture), OUT/log.NAME and OUT/layer.png (x/r_p vs t with Frenkel curves).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 default_setup=free
+deposit_only=0
 lmp=$top/build/lmp out=$here/out np=2 n=1 t_end=180 natoms=2178 L=60e-6 seed=4271 name="" tc=1.0 dt_set="" setup=$default_setup
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -40,6 +43,7 @@ while [ $# -gt 0 ]; do
     --tc-scale) tc=$2; shift 2 ;;
     --dt) dt_set=$2; shift 2 ;;
     --setup) setup=$2; shift 2 ;;
+    --deposit-only) deposit_only=1; shift ;;
     --) shift; break ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
@@ -71,6 +75,7 @@ if [ ! -f "$restart" ]; then
     -var restart "$restart" -var tc_scale "$tc" -var dt "$dt_dep"
   grep "^deposited" log.deposit_$tag
 fi
+[ "$deposit_only" = 1 ] && exit 0
 echo "[layer] sintering n = $n ($setup set-up) for $t_end s on $np rank(s) -> $out/$name.csv (progress: thermo lines)"
 start=$(date +%s)
 run -in "$here/in.sinter" -log log.$name -var potentials "$top/potentials" -var restart "$restart" \
