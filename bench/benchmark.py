@@ -5,7 +5,8 @@ One invocation measures, on the machine it runs on:
 1. force cost on a frozen packing (bench/in.force, 1 rank, no time integration, so
    every model sees the same contacts): LAMMPS's Pair time of pair_style granular
    with sinter, with hooke (same stiffness, damping and tangential model), and of
-   pair_style gran/hooke/history; ratios sinter/hooke and sinter/classic; the
+   pair_style gran/hooke/history, and of sinter/wlf at a uniform temperature;
+   ratios sinter/hooke, sinter/classic and sinter/wlf / sinter; the
    same evaluations on 2 ranks give each model's speed-up on the same contacts;
 2. dynamics: the paper's 2178-particle layer sintering (examples/layer/in.sinter)
    for a fixed number of steps on 1 and 2 ranks (processor grid * * 1):
@@ -130,7 +131,7 @@ def main(argv=None):
     in_force = os.path.join(HERE, "in.force")
     print(f"1. force cost, frozen 2178-particle packing, 1 and 2 ranks (fastest of {a.repeat} interleaved runs)")
     nforce = 4000 // q
-    times = {m: [] for m in ("sinter", "hooke", "classic")}
+    times = {m: [] for m in ("sinter", "wlf", "hooke", "classic")}
     # the same evaluations on 2 ranks, interleaved with the 1-rank ones: the
     # speed-up LAMMPS's own models reach on the same contacts
     loops = {(m, np): [] for m in times for np in (1, 2)}
@@ -151,6 +152,8 @@ def main(argv=None):
            f"goal <= 1.10; median of paired runs {paired(times['sinter'], times['hooke']):.3f}")
     record("force", "ratio sinter / gran/hooke/history", pair["sinter"] / pair["classic"], "",
            f"median of paired runs {paired(times['sinter'], times['classic']):.3f}")
+    record("force", "ratio sinter/wlf / sinter (uniform temperature, heat none)", pair["wlf"] / pair["sinter"],
+           "", f"goal <= 1.15; median of paired runs {paired(times['wlf'], times['sinter']):.3f}")
     for m in times:
         record("force", f"speed-up 2 ranks / 1 rank, {m}, frozen packing",
                min(loops[(m, 1)]) / min(loops[(m, 2)]), "",
@@ -170,6 +173,8 @@ def main(argv=None):
         record("force", "instructions in Pair, sinter / hooke (callgrind)", ir["sinter"] / ir["hooke"], "",
                "deterministic")
         record("force", "instructions in Pair, sinter / gran/hooke/history", ir["sinter"] / ir["classic"], "",
+               "deterministic")
+        record("force", "instructions in Pair, sinter/wlf / sinter (callgrind)", ir["wlf"] / ir["sinter"], "",
                "deterministic")
 
     in_sinter = os.path.join(TOP, "examples", "layer", "in.sinter")

@@ -64,6 +64,14 @@ foreach(_ex layer indentation)
   set_tests_properties(example_${_ex} PROPERTIES PROCESSORS 2)
 endforeach()
 
+# shortened heating protocol (examples/heating/test.sh: 300 particles, 1 rank):
+# stage temperatures follow the protocol exactly, the quench branch starts from
+# the main run's state, both end quenched, hotter holds sinter more, conduction
+# from the base lags and its cooler layer sinters less; bad settings end in an ERROR
+add_test(NAME example_heating
+  COMMAND bash ${PROJECT_SOURCE_DIR}/examples/heating/test.sh $<TARGET_FILE:lmp>
+    ${CMAKE_CURRENT_BINARY_DIR}/example_heating)
+
 # the benchmark driver runs through (a quarter of the steps, one repetition) and
 # every figure it writes is positive and finite; speeds are not asserted here
 # (bench/README.md has the measured figures)

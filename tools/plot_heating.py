@@ -57,7 +57,7 @@ def main():
               f"delta_p/r_p = {run['deltap_over_rp'][-1]:.4f}, thickness "
               f"{run['thickness_change_pct'][-1]:+.2f} %, solid fraction "
               f"{run['solid_fraction'][-1]:.4f}, coordination {run['coordination'][-1]:.3f}; "
-              f"largest lag of the top fifth behind the stage {np.max(np.abs(lag)):.3g} K")
+              f"largest |stage - top fifth| {np.max(np.abs(lag)):.3g} K")
     ax[0, 0].set_ylabel("temperature (C)")
     ax[0, 1].set_ylabel("stage - particles (K)")
     for k, (_, name) in enumerate(ROWS, start=1):

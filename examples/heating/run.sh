@@ -6,6 +6,8 @@
 #   --lmp PATH         LAMMPS binary (default: build/lmp of this project)
 #   --out DIR          output folder (default: examples/heating/out)
 #   --packing DIR      folder of the deposited packing (default: examples/layer/out)
+#   --natoms N, --L L, --seed S   the packing (default 2178, 60e-6, 4271: the layer
+#                      example's)
 #   --np N             MPI ranks (default: 1; the series runs two cases at once)
 #   --T-hold C         hold temperature in C (default 110)
 #   --hold S           holding time in s (default 180)
@@ -24,12 +26,15 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 lmp=$top/build/lmp out=$here/out packing=$top/examples/layer/out np=1 T_hold=110 hold=180
-branches="20 60" start=90 rate=0.25 quench_rate=5 mode=stage heat_scale=100 name=""
+natoms=2178 L=60e-6 seed=4271 branches="20 60" start=90 rate=0.25 quench_rate=5 mode=stage heat_scale=100 name=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --lmp) lmp=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --packing) packing=$2; shift 2 ;;
+    --natoms) natoms=$2; shift 2 ;;
+    --L) L=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
     --np) np=$2; shift 2 ;;
     --T-hold) T_hold=$2; shift 2 ;;
     --hold) hold=$2; shift 2 ;;
@@ -63,7 +68,8 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 run() { if [ "$np" -gt 1 ]; then mpirun -np "$np" "$lmp" "$@"; else "$lmp" "$@"; fi; }
 K() { awk -v c="$1" 'BEGIN {printf "%.2f", c + 273.15}'; }
 
-bash "$top/examples/layer/run.sh" --lmp "$lmp" --out "$packing" --np "$np" --deposit-only
+bash "$top/examples/layer/run.sh" --lmp "$lmp" --out "$packing" --np "$np" --deposit-only \
+  --natoms "$natoms" --L "$L" --seed "$seed"
 mkdir -p "$out"
 packing=$(cd "$packing" && pwd)
 cd "$out"
@@ -73,7 +79,7 @@ common=(-var potentials "$top/potentials" -var mode "$mode" -var T_start "$(K "$
 echo "[heating] $name: $mode, $start -> $T_hold C at $rate K/s, hold $hold s, quench at" \
   "$quench_rate K/s, $np rank(s) -> $out/$name.csv (progress: thermo lines)"
 begin=$(date +%s)
-run -in "$here/in.heating" -log "log.$name" -var restart "$packing/layer_2178_4271.restart" \
+run -in "$here/in.heating" -log "log.$name" -var restart "$packing/layer_${natoms}_$seed.restart" \
   -var name "$name" -var hold "$hold" -var h1 "$h1" -var h2 "$h2" "${common[@]}" "$@" |
   bash "$top/tools/thermo_lines.sh" --prefix "[$name] "
 for h in $branches; do
