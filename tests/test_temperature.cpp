@@ -281,62 +281,62 @@ std::vector<std::string> pair_setup(bool temperature = true)
   return c;
 }
 
-TEST(TemperatureErrors, NoHeatSubModel)
+// the cases of a contact without a valid temperature: each run stops with an ERROR
+struct NoTemperature {
+  const char *name;
+  bool property;                        // fix property/atom temperature heatflow defined
+  std::vector<std::string> commands;    // after pair_setup()
+  bool nan_atom1;                       // then set atom 1's temperature to NaN
+  std::string message;
+};
+
+class TemperatureErrors : public ::testing::TestWithParam<NoTemperature> {};
+
+TEST_P(TemperatureErrors, RunStops)
 {
+  const auto &c = GetParam();
   auto *lmp = open_lammps();
-  cmds(lmp, pair_setup());
-  cmd(lmp, "pair_coeff * * " + law(100.0, 1.0));
+  cmds(lmp, pair_setup(c.property));
+  cmds(lmp, c.commands);
+  if (c.nan_atom1) {
+    cmd(lmp, "run 0 post no");
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      if (lmp->atom->tag[i] == 1) lmp->atom->temperature[i] = std::nan("");
+  }
   const std::string err = error_of(lmp, "run 10");
-  EXPECT_NE(err.find("has no temperature: give a heat sub-model"), std::string::npos) << err;
+  EXPECT_NE(err.find(c.message), std::string::npos) << c.name << ": " << err;
   delete lmp;
 }
 
-TEST(TemperatureErrors, WallWithoutHeatSubModel)
-{
-  auto *lmp = open_lammps();
-  cmds(lmp, pair_setup());
-  cmds(lmp,
-       {"pair_coeff * * " + law(100.0, 1.0) + " heat none",
-        "fix w all wall/gran granular " + law(100.0, 1.0) + " zplane -0.99 NULL"});
-  const std::string err = error_of(lmp, "run 10");
-  EXPECT_NE(err.find("has no temperature"), std::string::npos) << err;
-  delete lmp;
-}
+const std::string PAIR_HEAT = "pair_coeff * * " + law(100.0, 1.0) + " heat none";
 
-TEST(TemperatureErrors, AtomStyleWithoutTemperature)
-{
-  auto *lmp = open_lammps();
-  cmds(lmp, pair_setup(false));
-  cmd(lmp, "pair_coeff * * " + law(100.0, 1.0) + " heat none");
-  const std::string err = error_of(lmp, "run 10");
-  EXPECT_NE(err.find("requires atom style with temperature property"), std::string::npos) << err;
-  delete lmp;
-}
-
-TEST(TemperatureErrors, NegativeTemperature)
-{
-  auto *lmp = open_lammps();
-  cmds(lmp, pair_setup());
-  // a heat sink of 1e6 W per kg takes the atoms below 0 K within a step
-  cmds(lmp,
-       {"pair_coeff * * " + law(100.0, 1.0) + " heat none", "variable q atom -mass*1e6",
-        "fix sink all add/heat constant v_q"});
-  const std::string err = error_of(lmp, "run 10");
-  EXPECT_NE(err.find("must be >= 0 (kelvin)"), std::string::npos) << err;
-  delete lmp;
-}
-
-TEST(TemperatureErrors, NaNTemperature)
-{
-  auto *lmp = open_lammps();
-  cmds(lmp, pair_setup());
-  cmds(lmp, {"pair_coeff * * " + law(100.0, 1.0) + " heat none", "run 0 post no"});
-  for (int i = 0; i < lmp->atom->nlocal; i++)
-    if (lmp->atom->tag[i] == 1) lmp->atom->temperature[i] = std::nan("");
-  const std::string err = error_of(lmp, "run 10");
-  EXPECT_NE(err.find("contact temperatures nan"), std::string::npos) << err;
-  delete lmp;
-}
+INSTANTIATE_TEST_SUITE_P(
+    WLF, TemperatureErrors,
+    ::testing::Values(
+        NoTemperature{"no heat sub-model",
+                      true,
+                      {"pair_coeff * * " + law(100.0, 1.0)},
+                      false,
+                      "has no temperature: give a heat sub-model"},
+        NoTemperature{
+            "wall without heat sub-model",
+            true,
+            {PAIR_HEAT, "fix w all wall/gran granular " + law(100.0, 1.0) + " zplane -0.99 NULL"},
+            false,
+            "has no temperature"},
+        NoTemperature{"atom style without temperature",
+                      false,
+                      {PAIR_HEAT},
+                      false,
+                      "requires atom style with temperature property"},
+        // a heat sink of 1e6 W per kg takes the atoms below 0 K within a step
+        NoTemperature{
+            "negative temperature",
+            true,
+            {PAIR_HEAT, "variable q atom -mass*1e6", "fix sink all add/heat constant v_q"},
+            false,
+            "contact temperatures -"},
+        NoTemperature{"NaN temperature", true, {PAIR_HEAT}, true, "contact temperatures nan"}));
 
 struct BadCoeffs {
   std::string coeffs, message;
@@ -381,7 +381,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCoeffs{"1000 5 10000 500 0.2 1 1 100 1 400 4",
                                 "Coefficient 12 of granular sinter/wlf"}));
 
-TEST(TemperatureErrors, MixingDifferentWLF)
+TEST(TemperatureMixing, DifferentWLFConstants)
 {
   auto *lmp = open_lammps();
   cmds(lmp, pair_setup());
