@@ -45,6 +45,7 @@ while [ $# -gt 0 ]; do
     --mode) mode=$2; shift 2 ;;
     --heat-scale) heat_scale=$2; shift 2 ;;
     --name) name=$2; shift 2 ;;
+    -h | --help) sed -n '2,/^set -euo/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;;
     --) shift; break ;;
     *) echo "ERROR: unknown option $1" >&2; exit 2 ;;
   esac
