@@ -39,6 +39,6 @@ while IFS='|' read -r bad message; do
 done <<'CASES'
 --mode hot|ERROR: unknown --mode hot
 --branches 7|ERROR: --branches: 7 must lie between 0 and --hold 6
---branches 1 2 3|ERROR: unknown option 3
+--branches 1 2 3|ERROR: unknown option 2
 CASES
 echo "ok   bad heating settings end in an ERROR"
