@@ -66,7 +66,9 @@ void GranSubModNormalSinterWLF::coeffs_to_local()
 }
 
 /* ----------------------------------------------------------------------
-   the WLF constants describe one material: mixed types must share them
+   the WLF constants describe one material: mixed types must share them, and
+   the geometric mean of sinter's mixing gives back equal values exactly
+   (sqrt(a a) = a in IEEE arithmetic)
 ------------------------------------------------------------------------- */
 
 void GranSubModNormalSinterWLF::mix_coeffs(double *icoeffs, double *jcoeffs)
@@ -77,8 +79,6 @@ void GranSubModNormalSinterWLF::mix_coeffs(double *icoeffs, double *jcoeffs)
                "set pair_coeff I J explicitly",
                name, icoeffs[9], icoeffs[10], icoeffs[11], jcoeffs[9], jcoeffs[10], jcoeffs[11]);
   GranSubModNormalSinter::mix_coeffs(icoeffs, jcoeffs);
-  for (int i = 9; i < 12; i++) coeffs[i] = icoeffs[i];
-  coeffs_to_local();
 }
 
 /* ----------------------------------------------------------------------

@@ -395,4 +395,28 @@ TEST(TemperatureMixing, DifferentWLFConstants)
   delete lmp;
 }
 
+// mixing types with the same WLF constants gives the 1-2 contact exactly the
+// coefficients of the explicit pair_coeff * *: the same trajectory to the last bit
+TEST(TemperatureMixing, EqualConstantsMixToThemselves)
+{
+  std::vector<std::vector<double>> x;
+  for (bool mixed : {false, true}) {
+    auto *lmp = open_lammps();
+    cmds(lmp, pair_setup());
+    cmd(lmp, "set group all temperature 410");
+    if (mixed)
+      cmds(lmp,
+           {"pair_coeff 1 1 " + law(100.0, 1.0) + " heat none",
+            "pair_coeff 2 2 " + law(100.0, 1.0) + " heat none"});
+    else
+      cmd(lmp, "pair_coeff * * " + law(100.0, 1.0) + " heat none");
+    cmd(lmp, "run 2000");
+    x.push_back(gather(lmp, "x", 3));
+    delete lmp;
+  }
+  EXPECT_GT(x[0][3] - x[0][0], 0.0);
+  EXPECT_LT(x[0][3] - x[0][0], 1.99) << "the pair must sinter";
+  EXPECT_EQ(x[0], x[1]);
+}
+
 }    // namespace
