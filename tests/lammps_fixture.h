@@ -46,6 +46,21 @@ inline std::string error_of(LAMMPS_NS::LAMMPS *lmp, const std::string &command)
   return "";
 }
 
+// the start of most tests: SI units, spheres, a closed box ("region box block
+// BOUNDS") with ntypes atom types, ghost velocities for pair granular
+inline std::vector<std::string> closed_box(const std::string &bounds, int ntypes = 1)
+{
+  return {"units si",
+          "atom_style sphere",
+          "boundary f f f",
+          "comm_modify vel yes",
+          "region box block " + bounds,
+          "create_box " + std::to_string(ntypes) + " box"};
+}
+
+// per-atom temperature (and heat flow) for the heat sub-models and sinter/wlf
+const std::string TEMPERATURE_PROPERTY = "fix temp all property/atom temperature heatflow";
+
 // value of an equal-style expression (computes must be current: thermo them)
 inline double eval(LAMMPS_NS::LAMMPS *lmp, const std::string &expr)
 {
@@ -112,8 +127,8 @@ inline std::string num(double v)
 // atoms, and a base wall at T_ref.
 // `system` builds it; `restored` is what a restarted script issues right after
 // read_restart (fix property/atom, and pair_coeff with its heat sub-model);
-// `dynamics` holds the rest that a restart
-// file does not (fixes, computes, neighbor and thermo settings).
+// `dynamics` holds the rest that a restart file does not (fixes, computes,
+// neighbor and thermo settings).
 struct Packing {
   std::vector<std::string> system, restored, dynamics;
   double period;    // box length in x and y
@@ -138,7 +153,7 @@ inline Packing packing(const std::string &newton, const std::string &procs, int 
               "region box block 0 " + num(p.period) + " 0 " + num(p.period) + " -0.975 " +
                   num(1.95 * nz + 1.0),
               "create_box 1 box"};
-  if (wlf) p.system.push_back("fix temp all property/atom temperature heatflow");
+  if (wlf) p.system.push_back(TEMPERATURE_PROPERTY);
   for (int k = 0; k < nz; k++)
     for (int j = 0; j < nxy; j++)
       for (int i = 0; i < nxy; i++)
@@ -162,7 +177,7 @@ inline Packing packing(const std::string &newton, const std::string &procs, int 
         p.system.end(),
         {"variable temperature atom " + temperature, "set group all temperature v_temperature"});
     // pair granular does not restore its heat sub-models from a restart file
-    p.restored = {"fix temp all property/atom temperature heatflow", "pair_coeff * * " + law};
+    p.restored = {TEMPERATURE_PROPERTY, "pair_coeff * * " + law};
   }
   const std::string wall_temperature = wlf ? " temperature " + WLF_T_REF : "";
   p.dynamics = {"fix wall all wall/gran granular " + wall_law + " zplane -0.95 " +

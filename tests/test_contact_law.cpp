@@ -109,11 +109,10 @@ TEST_P(ContactLaw, ForceFollowsPiecewiseLaw)
   // sinter, and sinter/wlf with sintering off (no temperature needed): the same law
   for (const std::string wlf : {std::string(), WLF_PACKING}) {
     auto *lmp = open_lammps();
+    cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
     cmds(lmp,
-         {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
-          "region box block -3 5 -3 3 -3 3", "create_box 1 box", "create_atoms 1 single 0 0 0",
-          "create_atoms 1 single 2 0 0", "set type 1 diameter 2.0", "set type 1 density 1.0",
-          "velocity all set 0 0 0", "pair_style granular",
+         {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2 0 0", "set type 1 diameter 2.0",
+          "set type 1 density 1.0", "velocity all set 0 0 0", "pair_style granular",
           "pair_coeff * * " +
               sinter_model(law.k1, 0.0, law.kcrit, law.kc, law.phi, psi, law.fa, "NULL", 1.0, wlf),
           "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes", "timestep 1e-6",

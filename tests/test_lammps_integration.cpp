@@ -24,17 +24,11 @@ const std::string REST = " damping velocity tangential linear_history 500 0.5 0.
 
 std::vector<std::string> two_atoms()
 {
-  return {"units si",
-          "atom_style sphere",
-          "boundary f f f",
-          "comm_modify vel yes",
-          "region box block -3 5 -3 3 -3 3",
-          "create_box 2 box",
-          "create_atoms 1 single 0 0 0",
-          "create_atoms 2 single 1.999 0 0",
-          "set group all diameter 2.0",
-          "set group all density 1.0",
-          "pair_style granular"};
+  auto c = closed_box("-3 5 -3 3 -3 3", 2);
+  c.insert(c.end(),
+           {"create_atoms 1 single 0 0 0", "create_atoms 2 single 1.999 0 0",
+            "set group all diameter 2.0", "set group all density 1.0", "pair_style granular"});
+  return c;
 }
 
 // the serial tests' packing: 5 x 5 x 4 spheres
@@ -254,10 +248,10 @@ TEST(StopSintering, WallThroughRestartKeepsHistory)
     return "fix w all wall/gran granular " + l + " zplane -3 NULL contacts";
   };
   auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-3 3 -3 3 -3 3"));
   cmds(lmp,
-       {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
-        "region box block -3 3 -3 3 -3 3", "create_box 1 box", "create_atoms 1 single 0 0 -2.0005",
-        "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
+       {"create_atoms 1 single 0 0 -2.0005", "set group all diameter 2.0",
+        "set group all density 1.0", "pair_style granular",
         "pair_coeff * * sinter 1000 5 10000 500 0.2 1 1 1000 1" + REST, wall_fix("1000"),
         "fix 1 all nve/sphere", "timestep 1e-3", "compute wr all reduce max f_w[9] f_w[1]",
         "thermo_style custom step c_wr[1] c_wr[2]", "thermo 100", "run 2000"});

@@ -45,30 +45,18 @@ std::vector<Sample> free_pair(const Params &s, double tau_s, double n, double t_
   const double sc = s.stiffness_scale;
   const double delta0 = s.fa / (s.k1 * sc);
   auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
   cmds(lmp,
-       {"units si",
-        "atom_style sphere",
-        "boundary f f f",
-        "comm_modify vel yes",
-        "region box block -4 6 -4 4 -4 4",
-        "create_box 1 box",
-        "create_atoms 1 single 0 0 0",
-        "create_atoms 1 single " + num(2.0 - delta0) + " 0 0",
-        "set type 1 diameter 2.0",
-        "set type 1 density " + num(3.0 / (4.0 * M_PI)),
-        "velocity all set 0 0 0",
-        "pair_style granular",
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(2.0 - delta0) + " 0 0",
+        "set type 1 diameter 2.0", "set type 1 density " + num(3.0 / (4.0 * M_PI)),
+        "velocity all set 0 0 0", "pair_style granular",
         "pair_coeff * * " +
             sinter_model(s.k1 * sc, s.eta * std::sqrt(sc), s.kcrit * sc, s.kc * sc, s.phi, s.psi,
                          s.fa, num(tau_s), n),
-        "neighbor 0.5 bin",
-        "fix 1 all nve/sphere",
-        "timestep " + num(s.dt / std::sqrt(sc)),
+        "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep " + num(s.dt / std::sqrt(sc)),
         "compute pl all pair/local p13 p14 p15",
-        "compute pr all reduce max c_pl[1] c_pl[3] inputs local",
-        "compute neck all neck/radius",
-        "thermo_style custom step c_pr[1] c_pr[2] c_neck",
-        "thermo 1000000000"});
+        "compute pr all reduce max c_pl[1] c_pl[3] inputs local", "compute neck all neck/radius",
+        "thermo_style custom step c_pr[1] c_pr[2] c_neck", "thermo 1000000000"});
   std::vector<Sample> out;
   const double dt = s.dt / std::sqrt(sc);
   const long nsteps = std::lround(t_end / dt);
@@ -164,10 +152,9 @@ TEST(Sintering, WallIsMirrorPlane)
     const double delta0 = 0.5 * s.fa / s.k1;
     const std::string wall = std::string(style) == "wall/gran" ? " zplane 0.0 NULL contacts"
                                                                : " region floor contacts";
+    cmds(lmp, closed_box("-4 4 -4 4 0 6"));
     cmds(lmp,
-         {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
-          "region box block -4 4 -4 4 0 6", "create_box 1 box",
-          "create_atoms 1 single 0 0 " + num(1.0 - delta0), "set type 1 diameter 2.0",
+         {"create_atoms 1 single 0 0 " + num(1.0 - delta0), "set type 1 diameter 2.0",
           "set type 1 density " + num(3.0 / (4.0 * M_PI)), "velocity all set 0 0 0",
           "pair_style granular",
           "pair_coeff * * " +

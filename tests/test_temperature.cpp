@@ -58,31 +58,17 @@ struct Sample {
 std::vector<Sample> run_pair(const FreePair &c)
 {
   auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
   cmds(lmp,
-       {"units si",
-        "atom_style sphere",
-        "boundary f f f",
-        "comm_modify vel yes",
-        "region box block -4 6 -4 4 -4 4",
-        "create_box 1 box",
-        "fix temp all property/atom temperature heatflow",
-        "create_atoms 1 single 0 0 0",
-        "create_atoms 1 single " + num(2.0 - FA / K1) + " 0 0",
-        "set type 1 diameter 2.0",
-        "set type 1 density " + num(3.0 / (4.0 * M_PI)),
-        "velocity all set 0 0 0",
-        "set atom 1 temperature " + num(c.Ti),
-        "set atom 2 temperature " + num(c.Tj),
-        "pair_style granular",
-        "pair_coeff * * " + law(c.tau_s, c.n) + " heat none",
-        "neighbor 0.5 bin",
-        "fix 1 all nve/sphere",
-        "fix heat all heat/flow constant 1",
-        "timestep " + num(DT),
-        "compute pl all pair/local p13 p15",
+       {TEMPERATURE_PROPERTY, "create_atoms 1 single 0 0 0",
+        "create_atoms 1 single " + num(2.0 - FA / K1) + " 0 0", "set type 1 diameter 2.0",
+        "set type 1 density " + num(3.0 / (4.0 * M_PI)), "velocity all set 0 0 0",
+        "set atom 1 temperature " + num(c.Ti), "set atom 2 temperature " + num(c.Tj),
+        "pair_style granular", "pair_coeff * * " + law(c.tau_s, c.n) + " heat none",
+        "neighbor 0.5 bin", "fix 1 all nve/sphere", "fix heat all heat/flow constant 1",
+        "timestep " + num(DT), "compute pl all pair/local p13 p15",
         "compute pr all reduce max c_pl[1] c_pl[2] inputs local",
-        "thermo_style custom step c_pr[1]",
-        "thermo 1000000000"});
+        "thermo_style custom step c_pr[1]", "thermo 1000000000"});
   if (c.rate != 0.0)
     cmds(lmp, {"variable q atom mass*" + num(c.rate), "fix ramp all add/heat constant v_q"});
   std::vector<Sample> out;
@@ -174,29 +160,17 @@ TEST(Temperature, WallContactAtMeanOfSphereAndWall)
   const double t_end = 0.1 * tau;
   for (const char *wall_temperature : {"395", "v_Tw"}) {
     auto *lmp = open_lammps();
+    cmds(lmp, closed_box("-4 4 -4 4 0 6"));
     cmds(lmp,
-         {"units si",
-          "atom_style sphere",
-          "boundary f f f",
-          "comm_modify vel yes",
-          "region box block -4 4 -4 4 0 6",
-          "create_box 1 box",
-          "fix temp all property/atom temperature heatflow",
-          "create_atoms 1 single 0 0 " + num(1.0 - 0.5 * FA / K1),
-          "set type 1 diameter 2.0",
-          "set type 1 density " + num(3.0 / (4.0 * M_PI)),
-          "velocity all set 0 0 0",
-          "set atom 1 temperature " + num(Ti),
-          "variable Tw equal " + num(Tw),
-          "pair_style granular",
+         {TEMPERATURE_PROPERTY, "create_atoms 1 single 0 0 " + num(1.0 - 0.5 * FA / K1),
+          "set type 1 diameter 2.0", "set type 1 density " + num(3.0 / (4.0 * M_PI)),
+          "velocity all set 0 0 0", "set atom 1 temperature " + num(Ti),
+          "variable Tw equal " + num(Tw), "pair_style granular",
           "pair_coeff * * " + law(tau_s, 1.0) + " heat none",
           "fix w all wall/gran granular " + law(tau_s, 1.0, 2.0 * ETA) +
               " heat none zplane 0.0 NULL contacts temperature " + wall_temperature,
-          "fix 1 all nve/sphere",
-          "fix heat all heat/flow constant 1",
-          "timestep " + num(DT),
-          "compute wr all reduce max f_w[9]",
-          "thermo_style custom step c_wr",
+          "fix 1 all nve/sphere", "fix heat all heat/flow constant 1", "timestep " + num(DT),
+          "compute wr all reduce max f_w[9]", "thermo_style custom step c_wr",
           "thermo 1000000000"});
     const long chunk = std::lround(t_end / DT) / 10;
     for (int k = 1; k <= 10; k++) {
@@ -265,13 +239,8 @@ TEST(Temperature, NoSinteringAtOrBelowDivergence)
 
 std::vector<std::string> pair_setup(bool temperature = true)
 {
-  std::vector<std::string> c = {"units si",
-                                "atom_style sphere",
-                                "boundary f f f",
-                                "comm_modify vel yes",
-                                "region box block -3 5 -3 3 -3 3",
-                                "create_box 2 box"};
-  if (temperature) c.push_back("fix temp all property/atom temperature heatflow");
+  auto c = closed_box("-3 5 -3 3 -3 3", 2);
+  if (temperature) c.push_back(TEMPERATURE_PROPERTY);
   c.insert(c.end(),
            {"create_atoms 1 single 0 0 0", "create_atoms 2 single 1.99 0 0",
             "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
