@@ -36,7 +36,7 @@ using namespace LAMMPS_NS;
 using namespace Granular_NS;
 
 static constexpr int MAX_ITER = 100;
-static constexpr double STEPS_PER_COLLISION = 10.0;
+
 
 enum { PSI_ZERO, PSI_ONE, PSI_HALF, PSI_GENERAL };
 
@@ -357,7 +357,7 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
         meff_warn = ndt * ndt * kcrit / (MathConst::MY_PI * MathConst::MY_PI);
         dt_checked = gm->dt;
       }
-      if (scale * meff_warn > gm->meff) warn_timestep(gm->meff, scale);
+      if (scale * meff_warn > gm->meff) warn_timestep(gm->meff, scale * kcrit);
     }
     // sintering moves delta_p on at the force of the branch update (eq. 4), and the
     // step's force is that of the delta_p stored: the same force the setup of a
@@ -377,11 +377,22 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
   if (gm->calculate_svector) {
     gm->svector[index_svector] = wall ? 0.5 * delta_p : delta_p;
     gm->svector[index_svector + 1] = stiffness<PSI>(delta_p * inv_rp);
-    gm->svector[index_svector + 2] =
-        neck_radius(gm->radi, (wall && gm->radj < 0.0) ? 0.0 : gm->radj, gm->delta);
+    gm->svector[index_svector + 2] = calculate_contact_radius();
   }
 
   return Fep - fa;
+}
+
+/* ----------------------------------------------------------------------
+   contact radius = neck radius of the current overlap (a flat wall: radj = 0
+   from fix wall/gran, < 0 from some regions). GranularModel asks for it before
+   calculate_forces() whenever a sub-model has contact_radius_flag set.
+------------------------------------------------------------------------- */
+
+double GranSubModNormalSinter::calculate_contact_radius()
+{
+  const bool flat = (gm->contact_type != PAIR && gm->radj <= 0.0);
+  return neck_radius(gm->radi, flat ? 0.0 : gm->radj, gm->delta);
 }
 
 /* ----------------------------------------------------------------------
@@ -394,19 +405,20 @@ void GranSubModNormalSinter::set_fncrit()
 }
 
 /* ----------------------------------------------------------------------
-   warn (once per time step value) when a contact at kcrit gets fewer than
-   10 steps per collision time t_c = pi sqrt(m_eff / k); a wall contact has
-   stiffness 2 k. Ranks other than 0 have no screen: they use stderr.
+   warn (once per time step value) when a contact of stiffness k (at kcrit for
+   sinter; a wall contact has stiffness 2 k) gets fewer than 10 steps per
+   collision time t_c = pi sqrt(m_eff / k). Ranks other than 0 have no screen:
+   they use stderr.
 ------------------------------------------------------------------------- */
 
-void GranSubModNormalSinter::warn_timestep(double meff, double scale)
+void GranSubModNormalSinter::warn_timestep(double meff, double k)
 {
   dt_warned = gm->dt;
-  const double tc = MathConst::MY_PI * sqrt(meff / (scale * kcrit));
+  const double tc = MathConst::MY_PI * sqrt(meff / k);
   const std::string mesg = fmt::format(
-      "Timestep {:.6g} too large for sinter normal model: collision time at kcrit is {:.6g} "
-      "(m_eff = {:.6g}), resolved by fewer than {} steps",
-      gm->dt, tc, meff, STEPS_PER_COLLISION);
+      "Timestep {:.6g} too large for {} normal model: collision time at stiffness {:.6g} is "
+      "{:.6g} (m_eff = {:.6g}), resolved by fewer than {} steps",
+      gm->dt, name, k, tc, meff, STEPS_PER_COLLISION);
   if (comm->me == 0)
     error->warning(FLERR, mesg);
   else

@@ -35,6 +35,9 @@ namespace Granular_NS {
     void mix_coeffs(double *, double *) override;
     void init() override;
     double calculate_forces() override;
+    // the neck radius x at the current overlap: what the sub-models that scale with
+    // the contact radius (mindlin, marshall, viscoelastic damping, heat) see
+    double calculate_contact_radius() override;
     void set_fncrit() override;
 
     // neck radius: radius of the circle in which two spheres (radii r1, r2, centre
@@ -73,7 +76,8 @@ namespace Granular_NS {
     template <int PSI> double stiffness(double x) const;
     double loading_plastic_overlap(double delta, double dpc) const;
     double cohesive_plastic_overlap(double delta, double dpc, double delta_p) const;
-    void warn_timestep(double, double);
+    void warn_timestep(double meff, double k);
+    static constexpr double STEPS_PER_COLLISION = 10.0;
   };
 
 }    // namespace Granular_NS

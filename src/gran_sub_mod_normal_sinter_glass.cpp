@@ -1,0 +1,241 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the lammps-sinter package, distributed under the
+   GNU General Public License, as LAMMPS.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Normal contact model "sinter/glass": the cooled state of a sinter contact.
+   Equations and choices: doc/gran_sub_mod_sinter_glass.rst.
+
+   The neck freezes at the rest overlap delta_0 = delta_p + f_a / k(delta_p)
+   that the sintered contact had without load, with the neck radius a_0 of the
+   lens geometry there. Around it the contact is elastic with the contact
+   radius of Hertz on top of the neck, a^2 = a_0^2 + R_eff (delta - delta_0),
+   and stiffness dF/d delta = 2 E* a:
+     F = 4 E* (a^3 - a_0^3) / (3 R_eff)        delta >= delta_0
+     F = 2 E* a_0 (delta - delta_0)            delta <  delta_0, bonded
+     F = 0                                     delta <  delta_0, not bonded
+   A bond breaks for good when its tension exceeds sigma_b pi a_0^2; the
+   contact pressure F / (pi a^2) is limited to p_y, delta_0 moving on
+   (plastic flattening) to keep it there. a_0 = 0 for a contact made in the
+   glassy state, which is then Hertz's. Walls: the mirror image, as sinter.
+------------------------------------------------------------------------- */
+
+#include "gran_sub_mod_normal_sinter_glass.h"
+
+#include "error.h"
+#include "granular_model.h"
+#include "gran_sub_mod_tangential.h"
+#include "math_const.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+using MathConst::MY_PI;
+
+static constexpr int MAX_ITER = 200;
+
+/* ---------------------------------------------------------------------- */
+
+GranSubModNormalSinterGlass::GranSubModNormalSinterGlass(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModNormalSinter(gm, lmp)
+{
+  num_coeffs = 6;
+  material_properties = 1;
+  nsvector = 3;
+  Estar = sigma_b = p_y = fa_sinter = 0.0;
+  Fel = a_now = a_bond = 0.0;
+  estar_mixed = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModNormalSinterGlass::coeffs_to_local()
+{
+  Emod = coeffs[0];
+  damp = coeffs[1];
+  poiss = coeffs[2];
+  sigma_b = coeffs[3];
+  p_y = coeffs[4];
+  fa_sinter = coeffs[5];
+
+  if (!(Emod > 0.0)) error->all(FLERR, "Illegal {} normal model: E = {} must be > 0", name, Emod);
+  if (!(damp >= 0.0))
+    error->all(FLERR, "Illegal {} normal model: eta_n0 = {} must be >= 0", name, damp);
+  if (!(poiss > -1.0 && poiss <= 0.5))
+    error->all(FLERR, "Illegal {} normal model: nu = {} must be in (-1, 0.5]", name, poiss);
+  if (!(sigma_b >= 0.0))
+    error->all(FLERR, "Illegal {} normal model: sigma_b = {} must be >= 0", name, sigma_b);
+  if (!(p_y > 0.0)) error->all(FLERR, "Illegal {} normal model: p_y = {} must be > 0", name, p_y);
+  if (!(fa_sinter >= 0.0))
+    error->all(FLERR, "Illegal {} normal model: f_a = {} must be >= 0", name, fa_sinter);
+
+  // two spheres of this material; a mixed pair of types has its own E* (mix_coeffs)
+  Estar = (estar_mixed > 0.0) ? estar_mixed : Emod / (2.0 * (1.0 - poiss * poiss));
+  dt_checked = -1.0;
+}
+
+/* ----------------------------------------------------------------------
+   E* = 1 / ((1 - nu_i^2) / E_i + (1 - nu_j^2) / E_j) as LAMMPS's hertz/material;
+   the other coefficients by geometric means
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinterGlass::mix_coeffs(double *icoeffs, double *jcoeffs)
+{
+  for (int i = 0; i < num_coeffs; i++) coeffs[i] = mix_geom(icoeffs[i], jcoeffs[i]);
+  coeffs[2] = 0.5 * (icoeffs[2] + jcoeffs[2]);
+  estar_mixed = mix_stiffnessE(icoeffs[0], jcoeffs[0], icoeffs[2], jcoeffs[2]);
+  coeffs_to_local();
+}
+
+/* ----------------------------------------------------------------------
+   the contact in gm as two spheres (a wall: the sphere and its mirror image,
+   overlap 2 delta, R_eff = radius / 2), with delta_0 and the bond state from
+   the history: sinter's [delta_p, k > 0] is a bonded neck at rest overlap
+   delta_p + f_a / k; [0, 0] is a contact new in the glassy state
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinterGlass::state(double &delta, double &reff, double &delta0,
+                                        double &flag) const
+{
+  const bool wall = (gm->contact_type != PAIR);
+  const double scale = wall ? 2.0 : 1.0;
+  delta = scale * gm->delta;
+  reff = wall ? 0.5 * gm->Reff : gm->Reff;
+  const double *history = &gm->history[history_index];
+  delta0 = scale * history[0];
+  if (history[1] > 0.0) {
+    delta0 += fa_sinter / history[1];
+    flag = BONDED;
+  } else {
+    flag = (history[1] == BONDED) ? BONDED : OPEN;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a_0: the lens neck of two spheres at delta_0 (the mirror pair for a wall);
+   none for a contact new in the glassy state (delta_0 = 0)
+------------------------------------------------------------------------- */
+
+double GranSubModNormalSinterGlass::contact_radius(double delta, double reff, double delta0,
+                                                   double flag) const
+{
+  const bool wall = (gm->contact_type != PAIR);
+  const double ri = gm->radi, rj = wall ? gm->radi : gm->radj;
+  const double a0 = neck_radius(ri, rj, delta0);
+  if (delta >= delta0) return sqrt(a0 * a0 + reff * (delta - delta0));
+  return (flag == BONDED) ? a0 : 0.0;
+}
+
+double GranSubModNormalSinterGlass::elastic_force(double delta, double reff, double delta0,
+                                                  double flag) const
+{
+  const bool wall = (gm->contact_type != PAIR);
+  const double a0 = neck_radius(gm->radi, wall ? gm->radi : gm->radj, delta0);
+  if (delta >= delta0) {
+    const double a = sqrt(a0 * a0 + reff * (delta - delta0));
+    return 4.0 * Estar * (a * a * a - a0 * a0 * a0) / (3.0 * reff);
+  }
+  return (flag == BONDED) ? 2.0 * Estar * a0 * (delta - delta0) : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double GranSubModNormalSinterGlass::calculate_contact_radius()
+{
+  double delta, reff, delta0, flag;
+  state(delta, reff, delta0, flag);
+  return contact_radius(delta, reff, delta0, flag);    // a wall's: that of its mirror pair
+}
+
+/* ---------------------------------------------------------------------- */
+
+double GranSubModNormalSinterGlass::calculate_forces()
+{
+  const bool wall = (gm->contact_type != PAIR);
+  const double scale = wall ? 2.0 : 1.0;
+  double delta, reff, delta0, flag;
+  state(delta, reff, delta0, flag);
+
+  double f = elastic_force(delta, reff, delta0, flag);
+  double a = contact_radius(delta, reff, delta0, flag);
+
+  if (f > p_y * MY_PI * a * a) {
+    // plastic flattening: delta_0 in (delta_0, delta) where the pressure is p_y;
+    // g = F - p_y pi a^2 falls from > 0 to -p_y pi a_0(delta)^2 < 0 (regula falsi,
+    // Illinois variant)
+    const double rj = wall ? gm->radi : gm->radj;
+    auto g = [&](double d0) {
+      const double a0 = neck_radius(gm->radi, rj, d0);
+      return elastic_force(delta, reff, d0, flag) - p_y * MY_PI * (a0 * a0 + reff * (delta - d0));
+    };
+    double lo = delta0, hi = delta, glo = g(lo), ghi = g(hi);
+    int side = 0;
+    for (int it = 0; it < MAX_ITER && hi - lo > 1e-15 * hi; it++) {
+      const double mid = (lo * ghi - hi * glo) / (ghi - glo);
+      const double gm_ = g(mid);
+      if (gm_ > 0.0) {
+        lo = mid;
+        glo = gm_;
+        if (side == +1) ghi *= 0.5;
+        side = +1;
+      } else {
+        hi = mid;
+        ghi = gm_;
+        if (side == -1) glo *= 0.5;
+        side = -1;
+      }
+    }
+    delta0 = 0.5 * (lo + hi);
+    a = contact_radius(delta, reff, delta0, flag);
+    f = p_y * MY_PI * a * a;
+  }
+
+  const double a0 = neck_radius(gm->radi, wall ? gm->radi : gm->radj, delta0);
+  if (flag == BONDED && f < -sigma_b * MY_PI * a0 * a0) {
+    flag = OPEN;    // the neck breaks; it keeps its flattening delta_0
+    f = 0.0;
+    a = 0.0;
+  }
+
+  if (gm->history_update) {
+    double *history = &gm->history[history_index];
+    history[0] = delta0 / scale;
+    history[1] = flag;
+    // the stiffest state of this contact, 2 E* a (a wall: 2 x that per wall overlap)
+    if (gm->dt != dt_warned) {
+      const double k = scale * 2.0 * Estar * a;
+      const double ndt = STEPS_PER_COLLISION * gm->dt;
+      if (k > 0.0 && MY_PI * MY_PI * gm->meff < ndt * ndt * k) warn_timestep(gm->meff, k);
+    }
+  }
+
+  Fel = f;
+  a_now = a;
+  a_bond = (flag == BONDED) ? a0 : 0.0;
+  if (gm->calculate_svector) {
+    gm->svector[index_svector] = delta0 / scale;
+    gm->svector[index_svector + 1] = (flag == BONDED) ? 1.0 : 0.0;
+    gm->svector[index_svector + 2] = a;
+  }
+  return f;
+}
+
+/* ----------------------------------------------------------------------
+   friction limit: the compressive force, and for a bonded neck its shear
+   strength (von Mises, sigma_b / sqrt(3) over pi a_0^2) as mu F_n0
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinterGlass::set_fncrit()
+{
+  Fncrit = (Fel > 0.0) ? Fel : 0.0;
+  if (a_bond > 0.0) {
+    const double mu = gm->tangential_model->get_mu();
+    if (mu > 0.0) Fncrit += sigma_b * MY_PI * a_bond * a_bond / (sqrt(3.0) * mu);
+  }
+}

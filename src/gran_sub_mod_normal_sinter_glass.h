@@ -1,0 +1,65 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the lammps-sinter package, distributed under the
+   GNU General Public License, as LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef GRAN_SUB_MOD_CLASS
+// clang-format off
+GranSubModStyle(sinter/glass,GranSubModNormalSinterGlass,NORMAL);
+// clang-format on
+#else
+
+#ifndef GRAN_SUB_MOD_NORMAL_SINTER_GLASS_H
+#define GRAN_SUB_MOD_NORMAL_SINTER_GLASS_H
+
+#include "gran_sub_mod_normal_sinter.h"
+
+namespace LAMMPS_NS {
+namespace Granular_NS {
+
+  /* The cooled (glassy) state of a sinter contact: the neck frozen at the rest
+     overlap it had in the sintered state, an elastic Hertz-like contact around it
+     (stiffness 2 E* a), a bond that breaks at a tensile stress, and a contact
+     pressure limit. Issued in place of sinter after read_restart: it reads and
+     converts sinter's history.
+
+     coefficients: E eta_n0 nu sigma_b p_y f_a
+     history:      sinter's [delta_p, k > 0], converted at the first step to
+                   [0] rest overlap delta_0, [1] state: BONDED or OPEN (0: a contact
+                   made in the glassy state, delta_0 = 0, not bonded)
+     svector:      [0] delta_0, [1] 1 if bonded, [2] contact radius a            */
+
+  class GranSubModNormalSinterGlass : public GranSubModNormalSinter {
+   public:
+    GranSubModNormalSinterGlass(class GranularModel *, class LAMMPS *);
+    void coeffs_to_local() override;
+    void mix_coeffs(double *, double *) override;
+    double calculate_forces() override;
+    double calculate_contact_radius() override;
+    void set_fncrit() override;
+
+    static constexpr double BONDED = -1.0;
+    static constexpr double OPEN = -2.0;
+
+   protected:
+    double Estar;          // E / (2 (1 - nu^2)): two spheres of the same material
+    double sigma_b, p_y;   // bond strength (tension), contact pressure limit
+    double fa_sinter;      // f_a of the sintered state: its rest overlap delta_p + f_a / k
+    double estar_mixed;    // E* of a mixed pair of types (0: not mixed)
+    double Fel, a_now, a_bond;    // of the last contact: force, contact radius, bonded neck
+
+    // the state of the contact in gm, as the pair law sees it (mirror image for walls)
+    void state(double &delta, double &reff, double &delta0, double &flag) const;
+    double contact_radius(double delta, double reff, double delta0, double flag) const;
+    double elastic_force(double delta, double reff, double delta0, double flag) const;
+  };
+
+}    // namespace Granular_NS
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,315 @@
+// The contact radius that sinter and sinter/glass report to LAMMPS's other
+// sub-models, and the glassy contact law of sinter/glass.
+//
+// ContactRadius: each sub-model that scales with the contact radius (damping
+// viscoelastic, tangential mindlin, twisting marshall, heat radius, heat area)
+// is run on two unequal spheres, and on a sphere on a wall, and the radius it
+// used is recovered from its force, torque or heat flow and compared with the
+// textbook lens radius (lens_radius in lammps_fixture.h).
+//
+// GlassLaw: a contact is loaded plastically with sinter, switched to
+// sinter/glass with pair_coeff, and driven along an overlap path (compression
+// into the pressure limit, tension until the bond breaks, reloading); the force
+// is compared with the law of doc/gran_sub_mod_sinter_glass.rst evaluated here
+// (bisection for the flattening), and with Hertz's closed form for a contact
+// made in the glassy state.
+
+#include "lammps_fixture.h"
+
+#include "atom.h"
+#include "lammps.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace sinter_test;
+
+namespace {
+
+constexpr double R1 = 1.0, R2 = 0.7;    // unequal spheres: the lens is not symmetric
+constexpr double RHO = 1.0;
+
+double sphere_mass(double r)
+{
+  return RHO * 4.0 / 3.0 * M_PI * r * r * r;
+}
+
+// two spheres along x at overlap delta (or, wall = true, one sphere on the plane z = 0),
+// with the normal model words `normal` and the other sub-models `rest`
+LAMMPS_NS::LAMMPS *contact(double delta, const std::string &normal, const std::string &rest,
+                           bool wall)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
+  cmds(lmp, {TEMPERATURE_PROPERTY, "pair_style granular"});
+  if (wall) {
+    cmds(lmp, {"create_atoms 1 single 0 0 " + num(R1 - delta), "set atom 1 diameter " + num(2 * R1),
+               "pair_coeff * * " + normal + " " + rest,
+               "fix wall all wall/gran granular " + normal + " " + rest + " zplane 0.0 NULL" +
+                   (rest.find("heat") != std::string::npos ? " temperature 300" : "")});
+  } else {
+    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(R1 + R2 - delta) + " 0 0",
+               "set atom 1 diameter " + num(2 * R1), "set atom 2 diameter " + num(2 * R2),
+               "pair_coeff * * " + normal + " " + rest});
+  }
+  cmds(lmp, {"set group all density " + num(RHO), "set group all temperature 300",
+             "velocity all set 0 0 0", "neighbor 0.5 bin", "timestep 1e-3",
+             "fix heat all heat/flow constant 1", "thermo 1"});
+  return lmp;
+}
+
+// the sinter law at these coefficients stays elastic for delta < 0.02: k1 delta - f_a
+const std::string SINTER = "sinter 1000 5 10000 500 0.2 1 1 NULL 1";
+
+class ContactRadius : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ContactRadius, SubModelsScaleWithTheNeck)
+{
+  const bool wall = GetParam();
+  const double delta = 0.01;
+  const double a_ref =
+      wall ? std::sqrt(delta * (2 * R1 - delta)) : lens_radius(R1, R2, R1 + R2 - delta);
+  const double m1 = sphere_mass(R1);
+  const double meff = wall ? m1 : m1 * sphere_mass(R2) / (m1 + sphere_mass(R2));
+  const char *where = wall ? "wall" : "pair";
+
+  // damping viscoelastic: F_d = eta meff a v_n (difference of an approaching and a resting
+  // contact in the setup of run 0, where no history changes)
+  {
+    const double eta = 5.0, v = 0.2;
+    auto *lmp = contact(delta, SINTER, "damping viscoelastic tangential linear_nohistory 0 0", wall);
+    cmd(lmp, "run 0 post no");
+    const double f0 = gather(lmp, "f", 3)[wall ? 2 : 0];
+    cmd(lmp, wall ? "velocity all set 0 0 " + num(-v) : "set atom 2 vx " + num(-v));
+    cmd(lmp, "run 0 post no");
+    const double f1 = gather(lmp, "f", 3)[wall ? 2 : 0];
+    const double a = std::fabs(f1 - f0) / (eta * meff * v);
+    report(std::string(where) + " damping viscoelastic: a / lens radius - 1", a / a_ref - 1);
+    EXPECT_NEAR(a / a_ref, 1.0, 1e-9) << where;
+    delete lmp;
+  }
+
+  // tangential mindlin: after one step of tangential sliding at v, F_t = k a v dt
+  {
+    const double k = 50.0, v = 0.01, dt = 1e-3;
+    auto *lmp = contact(delta, SINTER, "damping viscoelastic tangential mindlin 50 0 0.5", wall);
+    cmd(lmp, wall ? "velocity all set 0 " + num(v) + " 0" : "set atom 2 vy " + num(v));
+    cmd(lmp, "run 1 post no");
+    const double ft = std::fabs(gather(lmp, "f", 3)[1]);
+    const double a = ft / (k * v * dt);
+    report(std::string(where) + " tangential mindlin: a / lens radius - 1", a / a_ref - 1);
+    EXPECT_NEAR(a / a_ref, 1.0, 1e-9) << where;
+    delete lmp;
+  }
+
+  // twisting marshall: after one step of relative spin w about the normal,
+  // torque = 0.5 k_t a^2 w dt
+  {
+    const double k = 50.0, w = 0.01, dt = 1e-3;
+    auto *lmp = contact(
+        delta, SINTER, "damping viscoelastic tangential mindlin 50 0 0.5 twisting marshall", wall);
+    const int axis = wall ? 2 : 0;
+    cmd(lmp, std::string(wall ? "set atom 1 omega 0 0 " : "set atom 2 omega ") +
+            (wall ? num(w) : num(w) + " 0 0"));
+    cmd(lmp, "run 1 post no");
+    const double tq = std::fabs(gather(lmp, "torque", 3)[axis]);
+    const double a = std::sqrt(tq / (0.5 * k * w * dt));
+    report(std::string(where) + " twisting marshall: a / lens radius - 1", a / a_ref - 1);
+    EXPECT_NEAR(a / a_ref, 1.0, 1e-9) << where;
+    delete lmp;
+  }
+
+  // heat radius (Q = 2 k a dT) and heat area (Q = h pi a^2 dT): atom 1 at 400, the
+  // other side at 300
+  for (const bool area : {false, true}) {
+    const double c = 3.0, dT = 100.0;
+    auto *lmp = contact(delta, SINTER,
+                        std::string("damping viscoelastic tangential linear_nohistory 0 0 heat ") +
+                            (area ? "area " : "radius ") + num(c),
+                        wall);
+    cmd(lmp, "set atom 1 temperature 400");
+    cmd(lmp, "run 0 post no");
+    const double q = std::fabs(gather(lmp, "heatflow", 1)[0]);
+    const double a = area ? std::sqrt(q / (c * M_PI * dT)) : q / (2.0 * c * dT);
+    report(std::string(where) + (area ? " heat area" : " heat radius") + ": a / lens radius - 1",
+           a / a_ref - 1);
+    EXPECT_NEAR(a / a_ref, 1.0, 1e-9) << where << (area ? " area" : " radius");
+    delete lmp;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Contact, ContactRadius, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool> &p) {
+                           return std::string(p.param ? "wall" : "pair");
+                         });
+
+// ---------------------------------------------------------------------------
+// the glassy law, evaluated independently: two equal spheres of radius 1
+
+struct Glass {
+  double E, nu, sigma_b, p_y;
+  double r = 1.0;
+  double estar() const { return E / (2.0 * (1.0 - nu * nu)); }
+  double reff() const { return 0.5 * r; }
+  double a0(double d0) const { return d0 > 0.0 ? lens_radius(r, r, 2.0 * r - d0) : 0.0; }
+  double radius(double d, double d0, bool bonded) const
+  {
+    if (d >= d0) return std::sqrt(a0(d0) * a0(d0) + reff() * (d - d0));
+    return bonded ? a0(d0) : 0.0;
+  }
+  double force(double d, double d0, bool bonded) const
+  {
+    if (d >= d0) {
+      const double a = radius(d, d0, bonded), b = a0(d0);
+      return 4.0 * estar() * (a * a * a - b * b * b) / (3.0 * reff());
+    }
+    return bonded ? 2.0 * estar() * a0(d0) * (d - d0) : 0.0;
+  }
+  // one step of the law at overlap d: flattening, breaking, then the force
+  double update(double d, double &d0, bool &bonded) const
+  {
+    auto excess = [&](double x) {
+      const double a = radius(d, x, bonded);
+      return force(d, x, bonded) - p_y * M_PI * a * a;
+    };
+    if (excess(d0) > 0.0) {
+      double lo = d0, hi = d;
+      for (int it = 0; it < 200; it++) {
+        const double mid = 0.5 * (lo + hi);
+        (excess(mid) > 0.0 ? lo : hi) = mid;
+      }
+      d0 = 0.5 * (lo + hi);
+    }
+    if (bonded && force(d, d0, true) < -sigma_b * M_PI * a0(d0) * a0(d0)) bonded = false;
+    return force(d, d0, bonded);
+  }
+};
+
+const Glass GLASS{3000.0, 0.35, 40.0, 100.0};
+
+std::string glass_words(const Glass &g, double fa)
+{
+  return "sinter/glass " + num(g.E) + " 0 " + num(g.nu) + " " + num(g.sigma_b) + " " +
+      num(g.p_y) + " " + num(fa) + " damping viscoelastic tangential linear_nohistory 0 0";
+}
+
+TEST(GlassLaw, FromTheSinteredNeckThroughYieldBreakAndReload)
+{
+  // sinter, psi = 1: loading to 0.1 leaves delta_p = 0.1 - k1 phi r_p / (kcrit - k1)
+  const double k1 = 1000, kcrit = 10000, phi = 0.2, fa = 1.0;
+  const double dp = 0.1 - k1 * phi / (kcrit - k1);
+  const double k = k1 + (kcrit - k1) * dp / phi;
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
+  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2 0 0",
+             "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
+             "pair_style granular",
+             "pair_coeff * * " + sinter_model(k1, 0, kcrit, 500, phi, 1, fa, "NULL", 1),
+             "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes", "timestep 1e-6",
+             "compute pl all pair/local p13 p14 p15", "thermo 1"});
+  auto at = [&](double d) {
+    cmd(lmp, "set atom 2 x " + num(2.0 - d));
+    cmd(lmp, "run 1 post no");
+    return -gather(lmp, "f", 3)[0];
+  };
+  for (int i = 1; i <= 50; i++) at(0.1 * i / 50);
+  at(0.09);
+
+  // the glass: the neck frozen at delta_0 = delta_p + f_a / k
+  cmd(lmp, "pair_coeff * * " + glass_words(GLASS, fa));
+  double d0 = dp + fa / k;
+  bool bonded = true;
+  std::vector<double> nodes = {0.09, 0.115, 0.085, 0.05, 0.12, 0.1};
+  double max_err = 0.0;
+  int n_yield = 0, n_open = 0, n_tension = 0;
+  for (size_t s = 1; s < nodes.size(); s++) {
+    for (int i = 1; i <= 300; i++) {
+      const double d = nodes[s - 1] + (nodes[s] - nodes[s - 1]) * i / 300.0;
+      const double before = d0;
+      const double fref = GLASS.update(d, d0, bonded);
+      const double f = at(d);
+      const double scale = 2.0 * GLASS.estar() * GLASS.a0(d0) * 1e-3;
+      const double err = std::fabs(f - fref) / std::max(std::fabs(fref), scale);
+      max_err = std::max(max_err, err);
+      ASSERT_LT(err, 1e-8) << "delta " << d << " force " << f << " expected " << fref;
+      if (d0 > before) n_yield++;
+      if (!bonded) n_open++;
+      if (fref < 0.0) n_tension++;
+    }
+  }
+  report("glass law from a sintered neck: max relative force error", max_err);
+  EXPECT_GT(n_yield, 20);
+  EXPECT_GT(n_tension, 20);
+  EXPECT_GT(n_open, 20);
+  EXPECT_FALSE(bonded);
+  delete lmp;
+}
+
+TEST(GlassLaw, NewContactIsHertzUntilThePressureLimit)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
+  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2.1 0 0",
+             "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
+             "pair_style granular", "pair_coeff * * " + glass_words(GLASS, 1.0),
+             "neighbor 1.0 bin", "timestep 1e-6", "thermo 1"});
+  // Hertz: F = 4/3 E* sqrt(R_eff) delta^1.5; its mean pressure reaches p_y at
+  // delta_y = R_eff (3 pi p_y / (4 E*))^2
+  const double dy = GLASS.reff() * std::pow(3.0 * M_PI * GLASS.p_y / (4.0 * GLASS.estar()), 2);
+  double max_err = 0.0;
+  for (int i = 1; i <= 40; i++) {
+    const double d = 0.95 * dy * i / 40.0;
+    cmd(lmp, "set atom 2 x " + num(2.0 - d));
+    cmd(lmp, "run 1 post no");
+    const double f = -gather(lmp, "f", 3)[0];
+    const double hertz = 4.0 / 3.0 * GLASS.estar() * std::sqrt(GLASS.reff()) * std::pow(d, 1.5);
+    max_err = std::max(max_err, std::fabs(f / hertz - 1));
+  }
+  report("new glassy contact against Hertz: max relative error", max_err);
+  EXPECT_LT(max_err, 1e-12);
+  // beyond delta_y the mean pressure stays at p_y; unloading leaves it flattened, with
+  // no bond (no tension)
+  for (int i = 1; i <= 40; i++) {
+    cmd(lmp, "set atom 2 x " + num(2.0 - dy * (1.0 + 2.0 * i / 40.0)));
+    cmd(lmp, "run 1 post no");
+  }
+  cmd(lmp, "set atom 2 x " + num(2.0 - 0.5 * dy));
+  cmd(lmp, "run 1 post no");
+  EXPECT_EQ(gather(lmp, "f", 3)[0], 0.0);
+  delete lmp;
+}
+
+TEST(GlassLaw, BadCoefficientsEndInAnError)
+{
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sinter/glass 0 0 0.35 40 100 1", "E = 0 must be > 0"},
+      {"sinter/glass 3000 -1 0.35 40 100 1", "eta_n0 = -1 must be >= 0"},
+      {"sinter/glass 3000 0 0.6 40 100 1", "nu = 0.6 must be in (-1, 0.5]"},
+      {"sinter/glass 3000 0 0.35 -1 100 1", "sigma_b = -1 must be >= 0"},
+      {"sinter/glass 3000 0 0.35 40 0 1", "p_y = 0 must be > 0"},
+      {"sinter/glass 3000 0 0.35 40 100 -2", "f_a = -2 must be >= 0"},
+  };
+  for (const auto &c : cases) {
+    auto *lmp = open_lammps();
+    cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
+    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
+               "set type 1 diameter 2.0", "set type 1 density 1.0", "pair_style granular"});
+    const std::string err = error_of(
+        lmp, "pair_coeff * * " + c.first + " damping viscoelastic tangential linear_nohistory 0 0");
+    EXPECT_NE(err.find(c.second), std::string::npos) << c.first << ": " << err;
+    delete lmp;
+  }
+  // too few coefficients: LAMMPS's own check of the count
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
+  cmd(lmp, "pair_style granular");
+  EXPECT_NE(error_of(lmp, "pair_coeff * * sinter/glass 3000 0 0.35 40 100").find("ERROR"),
+            std::string::npos);
+  delete lmp;
+}
+
+}    // namespace
