@@ -57,6 +57,15 @@ foreach(_f ${SINTER_SOURCES})
   configure_file(${_f} ${LAMMPS_STAGE_DIR}/src/GRANULAR/${_name} COPYONLY)
 endforeach()
 
+# fix controller (LAMMPS's EXTRA-FIX package) drives the load-controlled indentation
+# (examples/indentation): the one file of that package this project uses is compiled
+# with the staged GRANULAR package, unless EXTRA-FIX itself is switched on
+if(NOT PKG_EXTRA-FIX)
+  foreach(_f fix_controller.cpp fix_controller.h)
+    configure_file(${LAMMPS_STAGE_DIR}/src/EXTRA-FIX/${_f} ${LAMMPS_STAGE_DIR}/src/GRANULAR/${_f} COPYONLY)
+  endforeach()
+endif()
+
 # ---- LAMMPS configuration --------------------------------------------------
 set(BUILD_MPI ON CACHE BOOL "" FORCE)
 set(BUILD_OMP OFF CACHE BOOL "")

@@ -54,3 +54,15 @@ sinter_patch("${_nh}" "sinter: during a run only"
 sinter_patch("${_nh}" "#include \"update.h\""
   "#include \"pair.h\"\n" "#include \"pair.h\"\n#include \"update.h\"\n"
   "fix_neigh_history.cpp: includes not recognised")
+
+# fix neigh/history reads the contact history of a restart file with the number of
+# values per contact of the pair style now defined. A pair style re-issued after
+# read_restart with a sub-model added after those of the file (the cooled layer of
+# examples/indentation adds "rolling neck" to the sintered layer's sinter +
+# linear_history) read the values of the next contacts into the new slots. The
+# block of each atom gives the number stored: the new slots start at zero, and a
+# file with more values per contact than the pair style is an ERROR.
+set(_old "  m++;\n\n  // allocate new chunks from ipage_atom,dpage_atom for incoming values\n\n  npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);\n  maxpartner = MAX(maxpartner, npartner[nlocal]);\n  partner[nlocal] = ipage_atom->get(npartner[nlocal]);\n  valuepartner[nlocal] = dpage_atom->get(dnum * npartner[nlocal]);\n  for (int n = 0; n < npartner[nlocal]; n++) {\n    partner[nlocal][n] = static_cast<tagint>(ubuf(extra[nlocal][m++]).i);\n    memcpy(&valuepartner[nlocal][dnum * n], &extra[nlocal][m], dnumbytes);\n    m += dnum;\n  }\n")
+set(_new "  const int nstored = static_cast<int>(extra[nlocal][m]);    // sinter: values in the file\n  m++;\n\n  // allocate new chunks from ipage_atom,dpage_atom for incoming values\n\n  npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);\n  maxpartner = MAX(maxpartner, npartner[nlocal]);\n  partner[nlocal] = ipage_atom->get(npartner[nlocal]);\n  valuepartner[nlocal] = dpage_atom->get(dnum * npartner[nlocal]);\n  const int dfile = (npartner[nlocal] > 0) ? (nstored - 2) / npartner[nlocal] - 1 : dnum;\n  if (dfile > dnum)\n    error->one(FLERR, \"Restart file has {} history values per contact, pair style {} has {}: \"\n               \"re-issue pair_coeff with the sub-models of the file\", dfile, force->pair_style, dnum);\n  for (int n = 0; n < npartner[nlocal]; n++) {\n    partner[nlocal][n] = static_cast<tagint>(ubuf(extra[nlocal][m++]).i);\n    memcpy(&valuepartner[nlocal][dnum * n], &extra[nlocal][m], dfile * sizeof(double));\n    for (int k = dfile; k < dnum; k++) valuepartner[nlocal][dnum * n + k] = 0.0;\n    m += dfile;\n  }\n")
+sinter_patch("${_nh}" "sinter: values in the file" "${_old}" "${_new}"
+  "fix_neigh_history.cpp: unpack_restart() not recognised; a pair style with sub-models added after read_restart reads wrong contact histories")

@@ -42,6 +42,12 @@ namespace Granular_NS {
     double calculate_contact_radius() override;
     void set_fncrit() override;
 
+    // of the last contact computed: the neck radius if bonded (else 0), the
+    // compressive part of the force; and the bond strength (rolling neck uses them)
+    double bond_radius() const { return a_bond; }
+    double compressive_force() const { return (Fel > 0.0) ? Fel : 0.0; }
+    double bond_strength() const { return sigma_b; }
+
     static constexpr double BONDED = -1.0;
     static constexpr double OPEN = -2.0;
 

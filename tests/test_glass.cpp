@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -283,6 +284,96 @@ TEST(GlassLaw, NewContactIsHertzUntilThePressureLimit)
   delete lmp;
 }
 
+// rolling neck on a new glassy contact (Hertz, a^2 = R_eff delta): after one step of
+// relative rotation w about an axis normal to the contact, M = 4/3 E* a^3 w dt; a large
+// rotation gives the edge-opening limit M = a F / 4
+TEST(GlassLaw, RollingNeckBendsWithTheNeckCubed)
+{
+  const double delta = 0.004, reff = GLASS.reff();
+  const double a = std::sqrt(reff * delta);
+  const double force = 4.0 / 3.0 * GLASS.estar() * std::sqrt(reff) * std::pow(delta, 1.5);
+  for (const double w : {1e-2, 1e3}) {
+    auto *lmp = open_lammps();
+    cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
+    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(2.0 - delta) + " 0 0",
+               "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
+               "pair_style granular",
+               "pair_coeff * * " + glass_words(GLASS, 1.0) + " rolling neck NULL 0",
+               "set atom 2 omega 0 " + num(w) + " 0", "neighbor 1.0 bin", "timestep 1e-3",
+               "thermo 1", "run 1 post no"});
+    const double m = std::fabs(gather(lmp, "torque", 3)[1]);
+    const double expected = std::min(4.0 / 3.0 * GLASS.estar() * a * a * a * w * 1e-3, a * force / 4.0);
+    report("rolling neck, w dt = " + num(w * 1e-3) + ": M / expected - 1", m / expected - 1);
+    EXPECT_NEAR(m / expected, 1.0, 1e-9) << "w " << w;
+    EXPECT_EQ(w > 1.0, expected == a * force / 4.0);    // the second rotation hits the limit
+    delete lmp;
+  }
+}
+
+// the cooled state after read_restart: the file holds sinter + linear_history (5 values
+// per contact); sinter/glass + mindlin + rolling neck (8) reads them, with the rolling
+// slots at zero (cmake/patch-lammps.cmake), and converts the neck. The other way round
+// (8 values in the file, 5 in the pair style) is an ERROR.
+TEST(GlassLaw, RestartWithAnAddedRollingModel)
+{
+  const double k1 = 1000, kcrit = 10000, phi = 0.2, fa = 1.0;
+  const std::string file = "glass_restart_test.restart", file8 = "glass_restart_test8.restart";
+  const std::string tangential = " tangential linear_history 100 0 0.5";
+  double dp = 0, k = 0;
+  {
+    auto *lmp = open_lammps();
+    cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
+    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2 0 0",
+               "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
+               "pair_style granular",
+               "pair_coeff * * sinter 1000 0 10000 500 0.2 1 1 NULL 1 damping velocity" + tangential,
+               "neighbor 1.0 bin", "timestep 1e-6", "compute pl all pair/local p13 p14",
+               "compute pr all reduce max c_pl[1] c_pl[2] inputs local",
+               "thermo_style custom step c_pr[1] c_pr[2]", "thermo 1"});
+    for (int i = 1; i <= 50; i++) {
+      cmd(lmp, "set atom 2 x " + num(2.0 - 0.1 * i / 50));
+      cmd(lmp, "run 1 post no");
+    }
+    cmd(lmp, "set atom 2 x " + num(2.0 - 0.09));
+    cmd(lmp, "run 1 post no");
+    dp = eval(lmp, "c_pr[1]");
+    k = eval(lmp, "c_pr[2]");
+    cmd(lmp, "write_restart " + file);
+    delete lmp;
+  }
+  EXPECT_NEAR(dp, 0.1 - k1 * phi / (kcrit - k1), 1e-12);
+  auto *lmp = open_lammps();
+  cmds(lmp, {"read_restart " + file,
+             "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping viscoelastic "
+             "tangential mindlin NULL 0 0.5 rolling neck NULL 0",
+             "compute pl all pair/local p13 p14 p15", "compute pr all reduce max c_pl[1] c_pl[2] c_pl[3] inputs local",
+             "thermo_style custom step c_pr[1] c_pr[2] c_pr[3]", "neighbor 1.0 bin", "timestep 1e-6",
+             "thermo 1", "run 1 post no"});
+  const double d0 = eval(lmp, "c_pr[1]"), a0 = GLASS.a0(dp + fa / k);
+  report("after read_restart: delta_0 / (delta_p + f_a / k) - 1", d0 / (dp + fa / k) - 1);
+  EXPECT_NEAR(d0 / (dp + fa / k), 1.0, 1e-12);
+  EXPECT_EQ(eval(lmp, "c_pr[2]"), 1.0);    // bonded
+  const double f = -gather(lmp, "f", 3)[0];
+  const double fref = GLASS.force(0.09, d0, true);    // compressed: 0.09 > delta_0
+  EXPECT_NEAR(f / fref, 1.0, 1e-9) << f << " " << fref << " a0 " << a0;
+  // the rolling slots started at zero: no torque without rotation
+  const auto tq = gather(lmp, "torque", 3);
+  EXPECT_EQ(std::fabs(tq[0]) + std::fabs(tq[1]) + std::fabs(tq[2]), 0.0);
+  cmd(lmp, "write_restart " + file8);
+  delete lmp;
+
+  lmp = open_lammps();
+  cmd(lmp, "read_restart " + file8);
+  cmd(lmp, "pair_coeff * * sinter 1000 0 10000 500 0.2 1 1 NULL 1 damping velocity" + tangential);
+  cmds(lmp, {"neighbor 1.0 bin", "timestep 1e-6"});
+  const std::string err = error_of(lmp, "run 0 post no");
+  EXPECT_NE(err.find("Restart file has 8 history values per contact"), std::string::npos) << err;
+  // not deleted: after an error in read_restart's history, pair granular's destructor
+  // looks for a fix that the failed replacement removed (the lmp binary aborts instead)
+  std::remove(file.c_str());
+  std::remove(file8.c_str());
+}
+
 TEST(GlassLaw, BadCoefficientsEndInAnError)
 {
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -292,14 +383,24 @@ TEST(GlassLaw, BadCoefficientsEndInAnError)
       {"sinter/glass 3000 0 0.35 -1 100 1", "sigma_b = -1 must be >= 0"},
       {"sinter/glass 3000 0 0.35 40 0 1", "p_y = 0 must be > 0"},
       {"sinter/glass 3000 0 0.35 40 100 -2", "f_a = -2 must be >= 0"},
+      {"sinter/glass 3000 0 0.35 40 100 1 rolling neck -5 0", "E* = -5 must be > 0"},
+      {"sinter/glass 3000 0 0.35 40 100 1 rolling neck NULL -1", "x_r = -1 must be >= 0"},
+      {"sinter 1000 5 10000 500 0.2 1 1 NULL 1 rolling neck NULL 0", "needs a normal model with"},
   };
   for (const auto &c : cases) {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
     cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
                "set type 1 diameter 2.0", "set type 1 density 1.0", "pair_style granular"});
-    const std::string err = error_of(
-        lmp, "pair_coeff * * " + c.first + " damping viscoelastic tangential linear_nohistory 0 0");
+    std::string words = c.first, rolling;
+    const auto at = words.find(" rolling");
+    if (at != std::string::npos) {
+      rolling = words.substr(at);
+      words = words.substr(0, at);
+    }
+    const std::string err = error_of(lmp, "pair_coeff * * " + words +
+                                              " damping viscoelastic tangential linear_nohistory 0 0" +
+                                              rolling);
     EXPECT_NE(err.find(c.second), std::string::npos) << c.first << ": " << err;
     delete lmp;
   }

@@ -122,6 +122,14 @@ def cmd_depth(a):
     return 0
 
 
+def residual_depth(h, p, fraction=0.01):
+    """depth at which the unloading force (after the deepest point) first falls
+    below fraction * P_max; the last depth if it never does"""
+    imax = int(np.nonzero(h >= h.max())[0][-1])
+    low = np.nonzero(p[imax:] < fraction * p.max())[0]
+    return float(h[imax + low[0]]) if low.size else float(h[-1])
+
+
 def first_contact_depth(h, p):
     k = np.nonzero(p > 0.0)[0]
     return float(h[k[0]]) if k.size else float("nan")
@@ -193,6 +201,8 @@ def cmd_summary(a):
         ts, path = item.split("=", 1)
         d = np.loadtxt(path, comments="#", ndmin=2)
         r = reduced_modulus.reduced_modulus(d[:, 0], d[:, 1], a.radius, a.fit_fraction)
+        r["h_r"] = residual_depth(d[:, 0], d[:, 1])
+        r["recovered"] = 1.0 - r["h_r"] / r["h_max"]
         rows.append((float(ts), r))
         ax.plot(d[:, 0] * 1e6, d[:, 1] * 1e6, label=f"$t_s$ = {float(ts):g} s")
     rows.sort(key=lambda t: t[0])
@@ -205,19 +215,25 @@ def cmd_summary(a):
     fig.tight_layout()
     fig.savefig(a.out + "_force_depth.png", dpi=130)
 
-    e0 = rows[0][1]["E_red"]
-    head = "t_s_s,P_max_N,h_max_m,h_f_m,m,S_N_per_m,h_c_m,A_m2,E_red_Pa,E_red_over_first"
+    ref = [r for ts, r in rows if a.ref is not None and ts == a.ref]
+    ts0, e0 = (a.ref, ref[0]["E_red"]) if ref else (rows[0][0], rows[0][1]["E_red"])
+    head = ("t_s_s,P_max_N,h_max_m,h_f_m,m,S_N_per_m,h_c_m,A_m2,E_red_Pa,E_red_over_ref,"
+            "h_r_m,recovered")
     with open(a.out + ".csv", "w") as f:
+        f.write(f"# E_red_over_ref: E_red / E_red(t_s = {ts0:g} s); h_r: depth where the unloading "
+                f"force falls below 1 % of P_max; recovered = 1 - h_r / h_max\n")
         f.write(head + "\n")
         for ts, r in rows:
             f.write(f"{ts:g},{r['P_max']:.6e},{r['h_max']:.6e},{r['h_f']:.6e},{r['m']:.4f},{r['S']:.6e},"
-                    f"{r['h_c']:.6e},{r['A']:.6e},{r['E_red']:.6e},{r['E_red'] / e0:.4f}\n")
+                    f"{r['h_c']:.6e},{r['A']:.6e},{r['E_red']:.6e},{r['E_red'] / e0:.4f},"
+                    f"{r['h_r']:.6e},{r['recovered']:.4f}\n")
     print(f"{'t_s (s)':>8} {'P_max (uN)':>10} {'h_max (um)':>10} {'h_f (um)':>9} {'m':>6} "
-          f"{'S (N/m)':>9} {'h_c (um)':>9} {'E_red (MPa)':>11} {'ratio':>6}")
+          f"{'S (N/m)':>9} {'h_c (um)':>9} {'E_red (MPa)':>11} {'ratio':>6} {'recovered':>9}")
     for ts, r in rows:
         print(f"{ts:8g} {r['P_max'] * 1e6:10.2f} {r['h_max'] * 1e6:10.3f} {r['h_f'] * 1e6:9.3f} "
               f"{r['m']:5.1f}{'*' if r['hf_at_edge'] else ' '} "
-              f"{r['S']:9.1f} {r['h_c'] * 1e6:9.3f} {r['E_red'] * 1e-6:11.3f} {r['E_red'] / e0:6.2f}")
+              f"{r['S']:9.1f} {r['h_c'] * 1e6:9.3f} {r['E_red'] * 1e-6:11.3f} {r['E_red'] / e0:6.2f} "
+              f"{r['recovered']:9.3f}")
 
     fig, ax = plt.subplots(figsize=(6, 4.5))
     t = np.array([ts for ts, _ in rows])
@@ -226,19 +242,20 @@ def cmd_summary(a):
     for item in a.compare or []:
         label, path = item.split("=", 1)
         with open(path) as f:
-            rr = sorted((float(r["t_s_s"]), float(r["E_red_Pa"])) for r in csv.DictReader(f))
+            rr = sorted((float(r["t_s_s"]), float(r["E_red_Pa"]))
+                        for r in csv.DictReader(line for line in f if not line.startswith("#")))
         ax.plot([x for x, _ in rr], [y / rr[0][1] for _, y in rr], "s--", label=label)
     ax.axhline(6.0, color="0.5", linestyle="--", label="experiment: up to x6 from 20 s to 180 s")
     ax.set_xlabel("sintering time $t_s$ (s)")
-    ax.set_ylabel(f"$E_{{red}}$ / $E_{{red}}$({rows[0][0]:g} s)")
+    ax.set_ylabel(f"$E_{{red}}$ / $E_{{red}}$({ts0:g} s)")
     ax.set_ylim(bottom=0.0)
     ax.legend()
-    ax.set_title(f"$E_{{red}}$({rows[0][0]:g} s) = {e0 * 1e-6:.3g} MPa")
+    ax.set_title(f"$E_{{red}}$({ts0:g} s) = {e0 * 1e-6:.3g} MPa")
     fig.tight_layout()
     fig.savefig(a.out + "_ered.png", dpi=130)
     if any(r["hf_at_edge"] for _, r in rows):
         print("* h_f at the end of its search range: the fitted unloading is steeper than a power law")
-    print(f"E_red({rows[-1][0]:g} s) / E_red({rows[0][0]:g} s) = {e[-1] / e0:.3f}")
+    print(f"E_red({rows[-1][0]:g} s) / E_red({ts0:g} s) = {e[-1] / e0:.3f}")
     print(f"-> {a.out}.csv, {a.out}_force_depth.png, {a.out}_ered.png")
     return 0
 
@@ -266,6 +283,8 @@ def main(argv=None):
     p.add_argument("--radius", type=float, required=True)
     p.add_argument("--out", required=True, help="prefix of the CSV and PNG files")
     p.add_argument("--fit-fraction", type=float, default=0.5)
+    p.add_argument("--ref", type=float, default=None,
+                   help="t_s (s) whose E_red the ratios refer to (default: the first)")
     p.add_argument("--label", default="simulation (Oliver-Pharr)", help="legend of this series")
     p.add_argument("--compare", action="append", metavar="LABEL=CSV",
                    help="add the E_red ratios of another summary CSV to the plot (repeatable)")

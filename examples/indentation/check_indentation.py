@@ -1,19 +1,25 @@
 #!/usr/bin/env python3
 """Checks of a (shortened) indentation run, for ctest example_indentation.
 
-usage: check_indentation.py OUTDIR TS_SHORT TS_LONG
+usage: check_indentation.py OUTDIR TS_SHORT TS_LONG [TS_UNSINTERED]
 
 For each sintering time, OUTDIR/tsT.txt (apex height, force, force from the
-atoms' force balance) and OUTDIR/tsT_fd.txt (depth, force):
+atoms' force balance, target force) and OUTDIR/tsT_fd.txt (depth, force):
 1. compute indenter/force equals the force balance of the atoms (the net z force
    on them less the base wall's), to round-off;
+depth control (the header of tsT.txt says "control depth"):
 2. the force is exactly zero before the tip reaches the top surface z_s (depth
    < 0) and becomes positive within one output interval of depth 0;
 3. the force rises while loading: the mean force in each third of the loading
    depth is larger than in the third before (thirds, because the curve of a
    granular layer is serrated by rearrangements on the scale of 0.1-0.2 um);
+load control:
+2. the force follows its target: within 5 % of P_max over the second half of the
+   loading and over the hold, where the target is P_max;
+3. the unloading ends at zero force, and the depth there is the residual depth;
 and 4. E_red (Oliver-Pharr, OUTDIR/indentation.csv) is larger after TS_LONG s
-of sintering than after TS_SHORT s.
+of sintering than after TS_SHORT s; with TS_UNSINTERED, the unsintered layer
+keeps more of its depth than the sintered ones.
 """
 import csv
 import os
@@ -22,7 +28,7 @@ import sys
 import numpy as np
 
 
-def main(out, ts_short, ts_long):
+def main(out, ts_short, ts_long, ts_zero=None):
     failures = []
 
     def check(ok, text):
@@ -30,13 +36,31 @@ def main(out, ts_short, ts_long):
         if not ok:
             failures.append(text)
 
-    for ts in (ts_short, ts_long):
-        raw = np.loadtxt(os.path.join(out, f"ts{ts}.txt"), comments="#", ndmin=2)
+    for ts in (ts_short, ts_long) + ((ts_zero,) if ts_zero is not None else ()):
+        path = os.path.join(out, f"ts{ts}.txt")
+        with open(path) as f:
+            load_control = "control load" in f.readline()
+        raw = np.loadtxt(path, comments="#", ndmin=2)
         fd = np.loadtxt(os.path.join(out, f"ts{ts}_fd.txt"), comments="#", ndmin=2)
         h, p = fd[:, 0], fd[:, 1]
         pmax = p.max()
         dev = np.max(np.abs(raw[:, 1] - raw[:, 2])) / pmax
         check(dev < 1e-9, f"t_s = {ts} s: [ measured ] |indenter/force - force balance| / P_max = {dev:.2e} (< 1e-9)")
+        if load_control:
+            target = raw[:, 3]
+            top = np.nonzero(target >= target.max())[0]
+            rise = np.arange(top[0])
+            second_half = rise[target[rise] >= 0.5 * target.max()]
+            hold = top
+            err_load = np.max(np.abs(raw[second_half, 1] - target[second_half])) / target.max()
+            err_hold = np.max(np.abs(raw[hold, 1] - target[hold])) / target.max()
+            if ts != ts_zero:
+                check(err_load < 0.05 and err_hold < 0.05,
+                      f"t_s = {ts} s: [ measured ] force - target over the second half of loading "
+                      f"{err_load:.3f}, over the hold {err_hold:.3f} of P_max (< 0.05)")
+            check(p[-1] <= 0.01 * pmax and target[-1] <= 1e-12,
+                  f"t_s = {ts} s: [ measured ] unloading ends at force {p[-1] / pmax:.2e} P_max, target 0")
+            continue
         step = np.max(np.abs(np.diff(h[: np.argmax(h)])))
         before = p[h < 0.0]
         first = h[np.nonzero(p > 0.0)[0][0]]
@@ -54,10 +78,15 @@ def main(out, ts_short, ts_long):
               + " ".join(f"{m * 1e6:.2f}" for m in means))
 
     with open(os.path.join(out, "indentation.csv")) as f:
-        rows = {float(r["t_s_s"]): r for r in csv.DictReader(f)}
+        rows = {float(r["t_s_s"]): r for r in csv.DictReader(l for l in f if not l.startswith("#"))}
     e_short, e_long = float(rows[float(ts_short)]["E_red_Pa"]), float(rows[float(ts_long)]["E_red_Pa"])
     check(e_long > e_short, f"[ measured ] E_red({ts_long} s) / E_red({ts_short} s) = {e_long / e_short:.3f} (> 1); "
           f"E_red = {e_short:.4g} Pa, {e_long:.4g} Pa")
+    if ts_zero is not None:
+        rec = {ts: float(rows[float(ts)]["recovered"]) for ts in (ts_zero, ts_short, ts_long)}
+        check(rec[ts_zero] < rec[ts_short] and rec[ts_zero] < rec[ts_long],
+              f"[ measured ] recovered fraction of the depth: unsintered {rec[ts_zero]:.3f}, "
+              f"{ts_short} s {rec[ts_short]:.3f}, {ts_long} s {rec[ts_long]:.3f}")
     if failures:
         print(f"{len(failures)} check(s) failed")
         return 1
@@ -66,6 +95,6 @@ def main(out, ts_short, ts_long):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
+    if len(sys.argv) not in (4, 5):
         sys.exit(__doc__)
     sys.exit(main(*sys.argv[1:]))

@@ -3,31 +3,53 @@
 # tau_s = 666 s, a restart file every restart-every s), then for each sintering
 # time switch sintering off, press the 63.5 um sphere in and withdraw it, and
 # compute the reduced modulus (Oliver-Pharr, spherical area function).
+# Default: the cooled layer (sinter/glass, potentials/ps_glass_25C_r1.5um.lmp),
+# load-controlled as the experiment, t_s = 0 (the deposited, unsintered layer) to
+# 180 s, on a 90 um wide layer of 4900 particles. --hot: the 110 C contact law,
+# displacement-controlled to 2 um depth, on the paper's 60 um layer (2178).
 # usage: run.sh [options] [-- extra -var settings for in.sinter and in.indent,
-#        e.g. -- -var ps_kcrit 1600 for another parameter set; use its own --layer]
+#        e.g. -- -var psg_py 1e12 for another parameter set]
 #   --lmp PATH       LAMMPS binary (default: build/lmp of this project)
-#   --out DIR        output folder (default: examples/indentation/out)
-#   --layer DIR      folder of the sintered layer's restart files (default: OUT/layer)
+#   --hot            the 110 C law, depth control (defaults below in brackets)
+#   --out DIR        output folder (default: examples/indentation/out [out/hot])
+#   --layer DIR      folder of the sintered layer's restart files (default: OUT/layer_NATOMS)
 #   --np N           MPI ranks (default: 2)
-#   --ts "T1 T2 .."  sintering times in s (default: "20 40 60 90 120 180")
+#   --ts "T1 T2 .."  sintering times in s, 0: unsintered (default: "0 20 40 60 90 120 180"
+#                    [20 40 60 90 120 180])
+#   --ref T          E_red ratios relative to this t_s (default 20, or the first t_s)
 #   --restart-every S  restart cadence of the sintering run in s (default 10;
 #                    every sintering time must be a multiple of it)
-#   --natoms N, --L L  layer size and box edge (default 2178, 60e-6)
-#   --speed V        tip speed in m/s (default 0.5e-6)
-#   --depth H        depth below the top surface at which the tip turns back, m (default 2e-6)
-#   --pmax P         or, if > 0, the force at which it turns back, N (default 0: off)
+#   --natoms N, --L L  layer size and box edge (default 4900, 90e-6 [2178, 60e-6])
+#   --control C      load or depth (default load [depth])
+#   --load P         load control: P_max in N (default 1e-3, the experiment's lowest)
+#   --rate R         load control: loading and unloading rate in N/s (default 2e-4)
+#   --speed V        depth control: tip speed in m/s (default 0.5e-6)
+#   --depth H        depth control: depth at which the tip turns back, m (default 2e-6)
+#   --pmax P         depth control: or, if > 0, the force at which it turns back, N
 #   --radius R       tip radius, m (default 63.5e-6, the experiment's ruby sphere)
-# Writes, per sintering time T: OUT/tsT.txt (apex height, force), OUT/tsT_fd.txt
-# (depth below the top surface, force), OUT/tsT_cut.png (vertical cut at the
-# deepest point); and OUT/indentation.csv (E_red table), OUT/indentation_ered.png,
-# OUT/indentation_force_depth.png.
+# Writes, per sintering time T: OUT/tsT.txt (apex height, force, target force),
+# OUT/tsT_fd.txt (depth below the top surface, force), OUT/tsT_cut.png (vertical
+# cut at the deepest point); and OUT/indentation.csv (E_red table),
+# OUT/indentation_ered.png, OUT/indentation_force_depth.png.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
-lmp=$top/build/lmp out=$here/out layer="" np=2 ts="20 40 60 90 120 180" every=10
-natoms=2178 L=60e-6 speed=0.5e-6 depth=2e-6 pmax=0 radius=63.5e-6
+hot=0
+for a in "$@"; do [ "$a" = "--" ] && break; [ "$a" = "--hot" ] && hot=1; done
+if [ "$hot" = 1 ]; then
+  mode=hot control=depth out=$here/out/hot ts="20 40 60 90 120 180" natoms=2178 L=60e-6
+else
+  mode=glass control=load out=$here/out ts="0 20 40 60 90 120 180" natoms=4900 L=90e-6
+fi
+lmp=$top/build/lmp layer="" np=2 every=10 ref=""
+speed=0.5e-6 depth=2e-6 pmax=0 radius=63.5e-6 load=1e-3 rate=2e-4
 while [ $# -gt 0 ]; do
   case "$1" in
+    --hot) shift ;;
+    --ref) ref=$2; shift 2 ;;
+    --control) control=$2; shift 2 ;;
+    --load) load=$2; shift 2 ;;
+    --rate) rate=$2; shift 2 ;;
     --lmp) lmp=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --layer) layer=$2; shift 2 ;;
@@ -46,13 +68,15 @@ while [ $# -gt 0 ]; do
 done
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
-layer=${layer:-$out/layer}
+layer=${layer:-$out/layer_$natoms}
 python=/usr/bin/python3
 case $lmp in */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac   # the scripts change folder
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 run() { if [ "$np" -gt 1 ]; then mpirun -np "$np" "$lmp" "$@"; else "$lmp" "$@"; fi; }
 dt=2.0e-4   # the sintering run's time step (examples/layer/in.sinter); restart files are NAME_<step>
 step() { awk -v t="$1" -v dt="$dt" 'BEGIN {printf "%d", t / dt + 0.5}'; }
+# the state after t s of sintering; t = 0: the deposited layer (examples/layer, seed 4271)
+state() { if [ "$1" = 0 ]; then echo "$layer/layer_${natoms}_4271.restart"; else echo "$layer/ts_$(step "$1").restart"; fi; }
 
 tmax=0
 for t in $ts; do
@@ -60,21 +84,28 @@ for t in $ts; do
     { echo "ERROR: sintering time $t s is not a multiple of --restart-every $every s" >&2; exit 2; }
   tmax=$(awk -v a="$tmax" -v b="$t" 'BEGIN {print (b > a) ? b : a}')
 done
-if [ ! -f "$layer/ts_$(step "$tmax").restart" ]; then
+if [ ! -f "$(state "$tmax")" ] || [ ! -f "$(state 0)" ]; then
   echo "[indentation] sintering the layer for $tmax s (restart files every $every s) in $layer"
+  only=(); [ "$tmax" = 0 ] && only=(--deposit-only)
   bash "$top/examples/layer/run.sh" --lmp "$lmp" --out "$layer" --np "$np" --natoms "$natoms" --L "$L" \
-    --n 1 --setup substrate --t-end "$tmax" --name ts -- -var restart_every "$every" -var dump_every "$tmax" "$@"
+    --n 1 --setup substrate --t-end "$tmax" --name ts "${only[@]}" -- -var restart_every "$every" \
+    -var dump_every "$tmax" "$@"
 fi
 
 cd "$out"
 curves=()
 for t in $ts; do
   name=ts$t
-  echo "[indentation] t_s = $t s: tip at $speed m/s to $depth m (or $pmax N, if > 0) and back -> $out/${name}_fd.txt"
+  if [ "$control" = load ]; then
+    echo "[indentation] t_s = $t s ($mode): load to $load N at $rate N/s, hold, unload -> $out/${name}_fd.txt"
+  else
+    echo "[indentation] t_s = $t s ($mode): tip at $speed m/s to $depth m (or $pmax N, if > 0) and back -> $out/${name}_fd.txt"
+  fi
   start=$(date +%s)
   run -in "$here/in.indent" -log "log.$name" -var potentials "$top/potentials" \
-    -var restart "$layer/ts_$(step "$t").restart" -var name "$name" -var speed "$speed" \
-    -var depth "$depth" -var pmax "$pmax" -var R "$radius" "$@" |
+    -var restart "$(state "$t")" -var name "$name" -var mode "$mode" -var control "$control" \
+    -var speed "$speed" -var depth "$depth" -var pmax "$pmax" -var load "$load" -var rate "$rate" \
+    -var R "$radius" "$@" |
     bash "$top/tools/thermo_lines.sh"
   "$python" "$top/tools/indentation.py" depth "$name.txt" "${name}_start.dump" "${name}_fd.txt"
   zs=$(sed -n 's/.*z_s = \([^ ]*\) m:.*/\1/p' "${name}_fd.txt")
@@ -83,4 +114,5 @@ for t in $ts; do
   echo "[indentation] $name: $(( $(date +%s) - start )) s wall time"
   curves+=("$t=${name}_fd.txt")
 done
-"$python" "$top/tools/indentation.py" summary --radius "$radius" --out indentation "${curves[@]}"
+if [ -z "$ref" ]; then ref=$(for t in $ts; do echo "$t"; done | grep -qx 20 && echo 20 || echo "${ts%% *}"); fi
+"$python" "$top/tools/indentation.py" summary --radius "$radius" --ref "$ref" --out indentation "${curves[@]}"

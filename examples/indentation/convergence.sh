@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Convergence and control runs of the cooled-layer indentation (README.md, "Is it
+# converged?" and "What limits the recovery"). Each case is the default test of
+# run.sh with one setting changed, at t_s = 20 and 180 s (convergence) or 60 s
+# (controls), in OUT/<case>/; a table of all cases is written to OUT/cases.csv.
+# The sintered layers are those of run.sh (OUT_MAIN/layer_4900, and
+# out/hot/layer_2178 for the narrower box); missing ones are sintered first.
+# usage: convergence.sh [--lmp PATH] [--out DIR] [--np N] [--only "CASE ..."]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+lmp=$top/build/lmp out=$here/out/convergence np=2 only=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --lmp) lmp=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --np) np=$2; shift 2 ;;
+    --only) only=$2; shift 2 ;;
+    *) echo "unknown option $1" >&2; exit 2 ;;
+  esac
+done
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+wide=$here/out/layer_4900 narrow=$here/out/hot/layer_2178
+# case|sintering times|run.sh options
+cases=(
+  "base|20 180|"
+  "rate_half|20 180|--rate 1e-4"
+  "dt_half|20 180|-- -var dt 1e-4"
+  "servo_half|20 180|-- -var servo_tau 0.025"
+  "tip_E_x4|20 180|-- -var tip_E 1.2e10"
+  "box_60um|20 180|--natoms 2178 --L 60e-6 --layer $narrow"
+  "full_60|60|"
+  "no_yield_60|60|-- -var psg_py 1e12"
+  "no_break_60|60|-- -var psg_sigma_b 1e12"
+  "no_rolling_60|60|-- -var rolling no"
+  "elastic_60|60|-- -var psg_py 1e12 -var psg_sigma_b 1e12 -var rolling no"
+)
+for c in "${cases[@]}"; do
+  IFS='|' read -r name ts opts <<< "$c"
+  if [ -n "$only" ] && ! grep -qw "$name" <<< "$only"; then continue; fi
+  if [ -f "$out/$name/indentation.csv" ]; then echo "[convergence] $name: done before"; continue; fi
+  echo "[convergence] $name: t_s = $ts s, $opts"
+  layer=(--layer "$wide"); [[ $opts == *--layer* ]] && layer=()
+  # shellcheck disable=SC2086
+  bash "$here/run.sh" --lmp "$lmp" --np "$np" --out "$out/$name" "${layer[@]}" --ts "$ts" --ref "${ts%% *}" $opts |
+    grep --line-buffered -E "^\[indentation\]|^ *[0-9.]+ +[0-9.]+ +[0-9.]+|ERROR|E_red\("
+done
+/usr/bin/python3 - "$out" <<'PY'
+import csv, os, sys
+out = sys.argv[1]
+rows = []
+for name in sorted(os.listdir(out)):
+    path = os.path.join(out, name, "indentation.csv")
+    if not os.path.isfile(path):
+        continue
+    with open(path) as f:
+        for r in csv.DictReader(l for l in f if not l.startswith("#")):
+            rows.append((name, r))
+with open(os.path.join(out, "cases.csv"), "w") as f:
+    f.write("case,t_s_s,P_max_N,h_max_m,S_N_per_m,E_red_Pa,h_r_m,recovered\n")
+    for name, r in rows:
+        f.write(f"{name},{r['t_s_s']},{r['P_max_N']},{r['h_max_m']},{r['S_N_per_m']},{r['E_red_Pa']},"
+                f"{r['h_r_m']},{r['recovered']}\n")
+print(f"{'case':>14} {'t_s':>5} {'h_max (um)':>10} {'E_red (MPa)':>11} {'recovered':>9}")
+for name, r in rows:
+    print(f"{name:>14} {float(r['t_s_s']):5g} {float(r['h_max_m']) * 1e6:10.3f} "
+          f"{float(r['E_red_Pa']) * 1e-6:11.1f} {float(r['recovered']):9.3f}")
+print(f"-> {os.path.join(out, 'cases.csv')}")
+PY
