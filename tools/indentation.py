@@ -200,7 +200,14 @@ def cmd_summary(a):
     for item in a.curves:
         ts, path = item.split("=", 1)
         d = np.loadtxt(path, comments="#", ndmin=2)
-        r = reduced_modulus.reduced_modulus(d[:, 0], d[:, 1], a.radius, a.fit_fraction)
+        try:
+            r = reduced_modulus.reduced_modulus(d[:, 0], d[:, 1], a.radius, a.fit_fraction)
+        except ValueError as e:
+            # the layer gave way: the tip was still going down when the target force fell
+            print(f"t_s = {ts} s: no E_red ({e}): the deepest point is the last")
+            nan = float("nan")
+            r = dict(P_max=float(d[:, 1].max()), h_max=float(d[:, 0].max()), alpha=nan, h_f=nan, m=nan,
+                     S=nan, h_c=nan, A=nan, E_red=nan, hf_at_edge=False)
         r["h_r"] = residual_depth(d[:, 0], d[:, 1])
         r["recovered"] = 1.0 - r["h_r"] / r["h_max"]
         rows.append((float(ts), r))

@@ -2,7 +2,9 @@
 # Convergence and control runs of the cooled-layer indentation (README.md, "Is it
 # converged?" and "What limits the recovery"). Each case is the default test of
 # run.sh with one setting changed, at t_s = 20 and 180 s (convergence) or 60 s
-# (controls), in OUT/<case>/; a table of all cases is written to OUT/cases.csv.
+# (controls), in OUT/<case>/; a table of all cases, with the base series of run.sh
+# (OUT_MAIN = examples/indentation/out), is written to OUT/cases.csv, and the
+# controls to OUT/controls.png.
 # The sintered layers are those of run.sh (OUT_MAIN/layer_4900, and
 # out/hot/layer_2178 for the narrower box); missing ones are sintered first.
 # usage: convergence.sh [--lmp PATH] [--out DIR] [--np N] [--only "CASE ..."]
@@ -22,19 +24,17 @@ done
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 wide=$here/out/layer_4900 narrow=$here/out/hot/layer_2178
-# case|sintering times|run.sh options
+# case|sintering times|run.sh options (the base case is run.sh's own series, OUT_MAIN)
 cases=(
-  "base|20 180|"
   "rate_half|20 180|--rate 1e-4"
   "dt_half|20 180|-- -var dt 1e-4"
   "servo_half|20 180|-- -var servo_tau 0.025"
   "tip_E_x4|20 180|-- -var tip_E 1.2e10"
   "box_60um|20 180|--natoms 2178 --L 60e-6 --layer $narrow"
-  "full_60|60|"
   "no_yield_60|60|-- -var psg_py 1e12"
   "no_break_60|60|-- -var psg_sigma_b 1e12"
   "no_rolling_60|60|-- -var rolling no"
-  "elastic_60|60|-- -var psg_py 1e12 -var psg_sigma_b 1e12 -var rolling no"
+  "elastic_60|60|-- -var psg_py 1e12 -var psg_sigma_b 1e12"
 )
 for c in "${cases[@]}"; do
   IFS='|' read -r name ts opts <<< "$c"
@@ -46,10 +46,15 @@ for c in "${cases[@]}"; do
   bash "$here/run.sh" --lmp "$lmp" --np "$np" --out "$out/$name" "${layer[@]}" --ts "$ts" --ref "${ts%% *}" $opts |
     grep --line-buffered -E "^\[indentation\]|^ *[0-9.]+ +[0-9.]+ +[0-9.]+|ERROR|E_red\("
 done
-/usr/bin/python3 - "$out" <<'PY'
+/usr/bin/python3 - "$out" "$here/out" <<'PY'
 import csv, os, sys
-out = sys.argv[1]
+out, main = sys.argv[1], sys.argv[2]
 rows = []
+path = os.path.join(main, "indentation.csv")
+if os.path.isfile(path):
+    with open(path) as f:
+        rows += [("base", r) for r in csv.DictReader(l for l in f if not l.startswith("#"))
+                 if float(r["t_s_s"]) in (20.0, 60.0, 180.0)]
 for name in sorted(os.listdir(out)):
     path = os.path.join(out, name, "indentation.csv")
     if not os.path.isfile(path):
@@ -67,4 +72,29 @@ for name, r in rows:
     print(f"{name:>14} {float(r['t_s_s']):5g} {float(r['h_max_m']) * 1e6:10.3f} "
           f"{float(r['E_red_Pa']) * 1e-6:11.1f} {float(r['recovered']):9.3f}")
 print(f"-> {os.path.join(out, 'cases.csv')}")
+
+# the controls at 60 s: recovered fraction and E_red, one cause removed at a time
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+labels = {"full_60": "full model", "no_yield_60": "no pressure limit", "no_break_60": "bonds never fail",
+          "no_rolling_60": "no bending stiffness", "elastic_60": "no pressure limit,\nbonds never fail"}
+ctl = [(labels[n], r) for n, r in rows if n in labels]
+ctl = [("full model", r) for n, r in rows if n == "base" and float(r["t_s_s"]) == 60.0][:1] + \
+    [(l, r) for l, r in ctl if l != "full model"]
+if ctl:
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    y = range(len(ctl))
+    ax[0].barh(y, [float(r["recovered"]) for _, r in ctl], color="tab:blue")
+    ax[0].axvline(0.8, color="0.5", linestyle="--", label="target after 60 s: 0.8")
+    ax[0].set_xlabel("recovered fraction of the depth on unloading")
+    ax[0].set_yticks(list(y), [n for n, _ in ctl])
+    ax[0].legend(loc="lower right")
+    ax[1].barh(y, [float(r["E_red_Pa"]) * 1e-6 for _, r in ctl], color="tab:orange")
+    ax[1].set_xlabel("E_red (MPa)")
+    ax[1].set_yticks(list(y), ["" for _ in ctl])
+    fig.suptitle("cooled layer after 60 s of sintering, 1 mN: what limits the recovery")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "controls.png"), dpi=130)
+    print(f"-> {os.path.join(out, 'controls.png')}")
 PY
