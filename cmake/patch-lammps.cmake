@@ -66,3 +66,13 @@ set(_old "  m++;\n\n  // allocate new chunks from ipage_atom,dpage_atom for inco
 set(_new "  const int nstored = static_cast<int>(extra[nlocal][m]);    // sinter: values in the file\n  m++;\n\n  // allocate new chunks from ipage_atom,dpage_atom for incoming values\n\n  npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);\n  maxpartner = MAX(maxpartner, npartner[nlocal]);\n  partner[nlocal] = ipage_atom->get(npartner[nlocal]);\n  valuepartner[nlocal] = dpage_atom->get(dnum * npartner[nlocal]);\n  const int dfile = (npartner[nlocal] > 0) ? (nstored - 2) / npartner[nlocal] - 1 : dnum;\n  if (dfile > dnum)\n    error->one(FLERR, \"Restart file has {} history values per contact, pair style {} has {}: \"\n               \"re-issue pair_coeff with the sub-models of the file\", dfile, force->pair_style, dnum);\n  for (int n = 0; n < npartner[nlocal]; n++) {\n    partner[nlocal][n] = static_cast<tagint>(ubuf(extra[nlocal][m++]).i);\n    memcpy(&valuepartner[nlocal][dnum * n], &extra[nlocal][m], dfile * sizeof(double));\n    for (int k = dfile; k < dnum; k++) valuepartner[nlocal][dnum * n + k] = 0.0;\n    m += dfile;\n  }\n")
 sinter_patch("${_nh}" "sinter: values in the file" "${_old}" "${_new}"
   "fix_neigh_history.cpp: unpack_restart() not recognised; a pair style with sub-models added after read_restart reads wrong contact histories")
+
+# pair granular keeps its fix neigh/history when pair_coeff is re-issued between runs,
+# with the number of history values it was created with: a pair_coeff whose
+# sub-models keep more values per contact (a rolling model added) then wrote past the
+# end of each contact's values. Such a change is an ERROR; write_restart and
+# read_restart make it (the patch above sets the added values to zero).
+sinter_patch("${LAMMPS_STAGE_DIR}/src/GRANULAR/pair_granular.cpp" "sinter: history size"
+  "    if (!fix_history) error->all(FLERR,\"Could not find pair fix neigh history ID\");\n"
+  "    if (!fix_history) error->all(FLERR,\"Could not find pair fix neigh history ID\");\n    if (fix_history->get_dnum() != size_history)    // sinter: history size\n      error->all(FLERR, \"Pair granular: pair_coeff changed the contact history from {} to {} \"\n                 \"values per contact between runs; change the sub-models through write_restart \"\n                 \"and read_restart (added values start at zero)\", fix_history->get_dnum(), size_history);\n"
+  "pair_granular.cpp: init_style() not recognised; a pair_coeff that adds history values between runs overruns the contact history")

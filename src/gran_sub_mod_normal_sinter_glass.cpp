@@ -11,9 +11,9 @@
    Normal contact model "sinter/glass": the cooled state of a sinter contact.
    Equations and choices: doc/gran_sub_mod_sinter_glass.rst.
 
-   The neck freezes at the rest overlap delta_0 = delta_p + f_a / k(delta_p)
-   that the sintered contact had without load, with the neck radius a_0 of the
-   lens geometry there. Around it the contact is elastic with the contact
+   The neck freezes with the force it carried in the sintered state: the rest
+   overlap delta_0 at which the law below gives that force at the current
+   overlap (state()), neck radius a_0 of the lens geometry at delta_0. Around it the contact is elastic with the contact
    radius of Hertz on top of the neck, a^2 = a_0^2 + R_eff (delta - delta_0),
    and stiffness dF/d delta = 2 E* a:
      F = 4 E* (a^3 - a_0^3) / (3 R_eff)        delta >= delta_0
@@ -32,6 +32,7 @@
 #include "gran_sub_mod_tangential.h"
 #include "math_const.h"
 
+#include <cfloat>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -96,25 +97,48 @@ void GranSubModNormalSinterGlass::mix_coeffs(double *icoeffs, double *jcoeffs)
 /* ----------------------------------------------------------------------
    the contact in gm as two spheres (a wall: the sphere and its mirror image,
    overlap 2 delta, R_eff = radius / 2), with delta_0 and the bond state from
-   the history: sinter's [delta_p, k > 0] is a bonded neck at rest overlap
-   delta_p + f_a / k; [0, 0] is a contact new in the glassy state
+   the history. sinter's history [delta_p, k > 0] is converted where it is
+   first met (setup or step, once): a bonded neck that carries the force of the
+   sintered state, F_s = k (delta - delta_p) - f_a, at the current overlap:
+   the delta_0 with F(delta; delta_0) = F_s. The tangential displacement of the sintered state, kept
+   for another stiffness, starts again from zero. [0, 0]: a contact new in the
+   glassy state.
 ------------------------------------------------------------------------- */
 
-void GranSubModNormalSinterGlass::state(double &delta, double &reff, double &delta0,
-                                        double &flag) const
+void GranSubModNormalSinterGlass::state(double &delta, double &reff, double &delta0, double &flag)
 {
   const bool wall = (gm->contact_type != PAIR);
   const double scale = wall ? 2.0 : 1.0;
   delta = scale * gm->delta;
   reff = wall ? 0.5 * gm->Reff : gm->Reff;
-  const double *history = &gm->history[history_index];
-  delta0 = scale * history[0];
+  double *history = &gm->history[history_index];
   if (history[1] > 0.0) {
-    delta0 += fa_sinter / history[1];
-    flag = BONDED;
-  } else {
-    flag = (history[1] == BONDED) ? BONDED : OPEN;
+    // delta_0 with F(delta; delta_0) = F_s: F falls with delta_0 (bisection to round-off;
+    // a compressive F_s beyond Hertz's at delta_0 = 0 keeps delta_0 = 0)
+    const double fs = history[1] * (delta - scale * history[0]) - fa_sinter;
+    auto g = [&](double d0) { return elastic_force(delta, reff, d0, BONDED) - fs; };
+    double lo = 0.0, hi = delta;
+    if (fs < 0.0) {
+      lo = delta;
+      hi = 2.0 * delta;
+      while (g(hi) > 0.0 && hi < 1e3 * delta) hi = 2.0 * hi;
+    }
+    if (g(lo) <= 0.0) {
+      delta0 = lo;
+    } else {
+      for (int it = 0; it < MAX_ITER && hi - lo > 4.0 * DBL_EPSILON * hi; it++) {
+        const double mid = 0.5 * (lo + hi);
+        (g(mid) > 0.0 ? lo : hi) = mid;
+      }
+      delta0 = 0.5 * (lo + hi);
+    }
+    history[0] = delta0 / scale;
+    history[1] = BONDED;
+    GranSubMod *tangential = gm->tangential_model;
+    for (int i = 0; i < tangential->size_history; i++) gm->history[tangential->history_index + i] = 0.0;
   }
+  delta0 = scale * history[0];
+  flag = (history[1] == BONDED) ? BONDED : OPEN;
 }
 
 /* ----------------------------------------------------------------------

@@ -28,9 +28,10 @@ namespace Granular_NS {
      converts sinter's history.
 
      coefficients: E eta_n0 nu sigma_b p_y f_a
-     history:      sinter's [delta_p, k > 0], converted at the first step to
-                   [0] rest overlap delta_0, [1] state: BONDED or OPEN (0: a contact
-                   made in the glassy state, delta_0 = 0, not bonded)
+     history:      sinter's [delta_p, k > 0], converted where first met (keeping the
+                   force of the contact) to [0] rest overlap delta_0, [1] state:
+                   BONDED or OPEN (0: a contact made in the glassy state, delta_0 = 0,
+                   not bonded)
      svector:      [0] delta_0, [1] 1 if bonded, [2] contact radius a            */
 
   class GranSubModNormalSinterGlass : public GranSubModNormalSinter {
@@ -59,7 +60,7 @@ namespace Granular_NS {
     double Fel, a_now, a_bond;    // of the last contact: force, contact radius, bonded neck
 
     // the state of the contact in gm, as the pair law sees it (mirror image for walls)
-    void state(double &delta, double &reff, double &delta0, double &flag) const;
+    void state(double &delta, double &reff, double &delta0, double &flag);
     double contact_radius(double delta, double reff, double delta0, double flag) const;
     double elastic_force(double delta, double reff, double delta0, double flag) const;
   };

@@ -170,6 +170,16 @@ struct Glass {
     }
     return bonded ? 2.0 * estar() * a0(d0) * (d - d0) : 0.0;
   }
+  // the rest overlap of a bonded neck that carries force fs at overlap d (bisection)
+  double rest_overlap(double d, double fs) const
+  {
+    double lo = fs < 0.0 ? d : 0.0, hi = fs < 0.0 ? 10.0 * d : d;
+    for (int it = 0; it < 300; it++) {
+      const double mid = 0.5 * (lo + hi);
+      (force(d, mid, true) > fs ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
   // one step of the law at overlap d: flattening, breaking, then the force
   double update(double d, double &d0, bool &bonded) const
   {
@@ -190,7 +200,8 @@ struct Glass {
   }
 };
 
-const Glass GLASS{3000.0, 0.35, 40.0, 100.0};
+// stiffer than the sintered contact (E* a_0 ~ 5 k), as glassy PS is
+const Glass GLASS{3.0e4, 0.35, 400.0, 1000.0};
 
 std::string glass_words(const Glass &g, double fa)
 {
@@ -220,9 +231,14 @@ TEST(GlassLaw, FromTheSinteredNeckThroughYieldBreakAndReload)
   for (int i = 1; i <= 50; i++) at(0.1 * i / 50);
   at(0.09);
 
-  // the glass: the neck frozen at delta_0 = delta_p + f_a / k
+  // the glass: the neck frozen with the force it carries, F(0.09; delta_0) = F_s
+  const double fs = at(0.09);
+  EXPECT_NEAR(fs, k * (0.09 - dp) - fa, 1e-9 * fs);
   cmd(lmp, "pair_coeff * * " + glass_words(GLASS, fa));
-  double d0 = dp + fa / k;
+  double d0 = GLASS.rest_overlap(0.09, fs);
+  const double f_switch = at(0.09);
+  report("force across the switch to sinter/glass: relative change", f_switch / fs - 1);
+  EXPECT_NEAR(f_switch / fs, 1.0, 1e-12);
   bool bonded = true;
   std::vector<double> nodes = {0.09, 0.115, 0.085, 0.05, 0.12, 0.1};
   double max_err = 0.0;
@@ -343,23 +359,30 @@ TEST(GlassLaw, RestartWithAnAddedRollingModel)
   }
   EXPECT_NEAR(dp, 0.1 - k1 * phi / (kcrit - k1), 1e-12);
   auto *lmp = open_lammps();
+  const std::string glass = "sinter/glass " + num(GLASS.E) + " 0 " + num(GLASS.nu) + " " +
+      num(GLASS.sigma_b) + " " + num(GLASS.p_y) + " 1 damping viscoelastic";
   cmds(lmp, {"read_restart " + file,
-             "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping viscoelastic "
-             "tangential mindlin NULL 0 0.5 rolling neck NULL 0",
+             "pair_coeff * * " + glass + " tangential mindlin NULL 0 0.5 rolling neck NULL 0",
              "compute pl all pair/local p13 p14 p15", "compute pr all reduce max c_pl[1] c_pl[2] c_pl[3] inputs local",
              "thermo_style custom step c_pr[1] c_pr[2] c_pr[3]", "neighbor 1.0 bin", "timestep 1e-6",
              "thermo 1", "run 1 post no"});
-  const double d0 = eval(lmp, "c_pr[1]"), a0 = GLASS.a0(dp + fa / k);
-  report("after read_restart: delta_0 / (delta_p + f_a / k) - 1", d0 / (dp + fa / k) - 1);
-  EXPECT_NEAR(d0 / (dp + fa / k), 1.0, 1e-12);
+  const double fs = k * (0.09 - dp) - fa, d0 = eval(lmp, "c_pr[1]");
+  const double d0_ref = GLASS.rest_overlap(0.09, fs);
+  report("after read_restart: delta_0 / reference - 1", d0 / d0_ref - 1);
+  EXPECT_NEAR(d0 / d0_ref, 1.0, 1e-12);
   EXPECT_EQ(eval(lmp, "c_pr[2]"), 1.0);    // bonded
   const double f = -gather(lmp, "f", 3)[0];
-  const double fref = GLASS.force(0.09, d0, true);    // compressed: 0.09 > delta_0
-  EXPECT_NEAR(f / fref, 1.0, 1e-9) << f << " " << fref << " a0 " << a0;
+  EXPECT_NEAR(f / fs, 1.0, 1e-12) << f << " " << fs;    // the force of the sintered state
   // the rolling slots started at zero: no torque without rotation
   const auto tq = gather(lmp, "torque", 3);
   EXPECT_EQ(std::fabs(tq[0]) + std::fabs(tq[1]) + std::fabs(tq[2]), 0.0);
   cmd(lmp, "write_restart " + file8);
+  // in the same session, more history values than the pair style was created with
+  // are an ERROR (they overran each contact's values in LAMMPS)
+  cmd(lmp, "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping viscoelastic "
+           "tangential mindlin NULL 0 0.5 rolling neck NULL 0 twisting marshall");
+  const std::string grow = error_of(lmp, "run 0 post no");
+  EXPECT_NE(grow.find("changed the contact history from 8 to 11 values"), std::string::npos) << grow;
   delete lmp;
 
   lmp = open_lammps();

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,62 @@ TEST(Parallel, TwoRanksMatchOneRank)
       for (int k : {0, 1, 3, 4})
         EXPECT_NEAR(r->neck[k], on1.neck[k], 1e-10 * on1.neck[k]) << model << " " << k;
     }
+  }
+}
+
+// the sintered packing cooled: written to a restart file, read back with sinter/glass,
+// mindlin and rolling neck (more history values than the file: the added ones start at
+// zero), pressed down by a body force so that necks flatten and break; 2 ranks = 1 rank
+Result run_glass(MPI_Comm comm, const std::string &newton, const std::string &procs)
+{
+  const auto p = packing(newton, procs, 6, 3, "20 1", true);
+  int me, n;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &n);
+  int world;
+  MPI_Comm_rank(MPI_COMM_WORLD, &world);
+  const std::string file = "parallel_glass_" + newton + std::to_string(n) + "_" +
+      std::to_string(n == 1 ? world : 0) + ".restart";
+  auto *lmp = open_lammps(comm);
+  cmds(lmp, p.system);
+  cmds(lmp, p.dynamics);
+  cmd(lmp, "run 1000");
+  cmd(lmp, "write_restart " + file);
+  delete lmp;
+  const std::string glass = "sinter/glass 3000 80 0.35 40 100 1 damping viscoelastic "
+                            "tangential mindlin NULL 0.5 0.5";
+  lmp = open_lammps(comm);
+  cmds(lmp, {"read_restart " + file, "pair_coeff * * " + glass + " rolling neck NULL 0.5",
+             "fix wall all wall/gran granular " + glass + " zplane -0.95 " + num(1.95 * 3 + 0.9),
+             "fix 1 all nve/sphere", "fix load all addforce 0 0 -20", "timestep 0.002",
+             "neighbor 0.3 bin", "compute neck all neck/radius",
+             "thermo_style custom step c_neck[*]", "thermo 100", "run 1500"});
+  Result r;
+  r.x = gather(lmp, "x", 3);
+  for (int k = 0; k < 5; k++) r.neck[k] = eval(lmp, "c_neck[" + std::to_string(k + 1) + "]");
+  delete lmp;
+  MPI_Barrier(comm);
+  if (me == 0) std::remove(file.c_str());
+  return r;
+}
+
+TEST(Parallel, CooledPackingTwoRanksMatchOneRank)
+{
+  const Result on2 = run_glass(MPI_COMM_WORLD, "on", "2 1 1");
+  const Result off2 = run_glass(MPI_COMM_WORLD, "off", "1 2 1");
+  MPI_Comm self;
+  MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
+  const Result on1 = run_glass(self, "on", "1 1 1");
+  MPI_Comm_free(&self);
+  EXPECT_GT(on1.neck[2], 200.0);
+  const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
+  for (const Result *r : {&on2, &off2}) {
+    const double d = max_distance(r->x, on1.x, periodic);
+    report(std::string("sinter/glass + rolling neck, ") + (r == &on2 ? "newton on" : "newton off") +
+               ": 2 ranks vs 1 rank, max position difference",
+           d);
+    EXPECT_LT(d, 1e-10);
+    EXPECT_EQ(r->neck[2], on1.neck[2]);
   }
 }
 
