@@ -35,5 +35,15 @@ for f in "$top"/src/*.cpp; do
   c++ -std=c++17 -fsyntax-only -Wall -Wextra -DLAMMPS_SMALLBIG -DOMPI_SKIP_MPICXX -DMPICH_SKIP_MPICXX $mpiflags \
     -I"$top/src" -I"$tree/src" -I"$tree/src/GRANULAR" -I"$work/styles" "$f" || status=1
 done
+# the staging patches (cmake/patch-lammps.cmake) find their text in the newer tree
+mkdir -p "$work/stage/src/GRANULAR"
+for f in GRANULAR/pair_granular.cpp GRANULAR/granular_model.cpp fix_neigh_history.cpp; do
+  cp "$tree/src/$f" "$work/stage/src/$f"
+done
+if cmake -DLAMMPS_STAGE_DIR="$work/stage" -P "$top/cmake/patch-lammps.cmake" 2>&1 | grep -A3 "Warning"; then
+  echo "a staging patch does not apply to LAMMPS 4 Jul 2026"; status=1
+else
+  echo "the staging patches apply to LAMMPS 4 Jul 2026"
+fi
 [ $status -eq 0 ] && echo "OK: the package compiles against LAMMPS 4 Jul 2026"
 exit $status

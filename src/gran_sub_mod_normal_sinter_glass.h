@@ -21,10 +21,10 @@ GranSubModStyle(sinter/glass,GranSubModNormalSinterGlass,NORMAL);
 namespace LAMMPS_NS {
 namespace Granular_NS {
 
-  /* The cooled (glassy) state of a sinter contact: the neck frozen at the rest
-     overlap it had in the sintered state, an elastic Hertz-like contact around it
-     (stiffness 2 E* a), a bond that breaks at a tensile stress, and a contact
-     pressure limit. Issued in place of sinter after read_restart: it reads and
+  /* The cooled (glassy) state of a sinter contact: the neck frozen with the force
+     it carried in the sintered state, an elastic Hertz-like contact around its rest
+     overlap (stiffness 2 E* a), a bond that breaks at a tensile stress, and a
+     contact pressure limit. Issued in place of sinter after read_restart: it reads and
      converts sinter's history.
 
      coefficients: E eta_n0 nu sigma_b p_y f_a
@@ -55,7 +55,7 @@ namespace Granular_NS {
    protected:
     double Estar;          // E / (2 (1 - nu^2)): two spheres of the same material
     double sigma_b, p_y;   // bond strength (tension), contact pressure limit
-    double fa_sinter;      // f_a of the sintered state: its rest overlap delta_p + f_a / k
+    double fa_sinter;      // f_a of the sintered state: its force k (delta - delta_p) - f_a
     double estar_mixed;    // E* of a mixed pair of types (0: not mixed)
     double Fel, a_now, a_bond;    // of the last contact: force, contact radius, bonded neck
 
