@@ -202,9 +202,12 @@ def cmd_summary(a):
         d = np.loadtxt(path, comments="#", ndmin=2)
         try:
             r = reduced_modulus.reduced_modulus(d[:, 0], d[:, 1], a.radius, a.fit_fraction)
+            if r["P_max"] < 0.5 * d[:, 1].max():
+                raise ValueError(f"the force at the deepest point, {r['P_max']:.3g} N, is below half "
+                                 f"the largest, {d[:, 1].max():.3g} N")
         except ValueError as e:
-            # the layer gave way: the tip was still going down when the target force fell
-            print(f"t_s = {ts} s: no E_red ({e}): the deepest point is the last")
+            # the layer gave way: the tip was still going down when the force fell
+            print(f"t_s = {ts} s: no E_red ({e}): the layer gave way")
             nan = float("nan")
             r = dict(P_max=float(d[:, 1].max()), h_max=float(d[:, 0].max()), alpha=nan, h_f=nan, m=nan,
                      S=nan, h_c=nan, A=nan, E_red=nan, hf_at_edge=False)
@@ -242,22 +245,34 @@ def cmd_summary(a):
               f"{r['S']:9.1f} {r['h_c'] * 1e6:9.3f} {r['E_red'] * 1e-6:11.3f} {r['E_red'] / e0:6.2f} "
               f"{r['recovered']:9.3f}")
 
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.5))
     t = np.array([ts for ts, _ in rows])
     e = np.array([r["E_red"] for _, r in rows])
     ax.plot(t, e / e0, "o-", label=a.label)
+    bx.plot(t, [r["recovered"] for _, r in rows], "o-", label=a.label)
     for item in a.compare or []:
         label, path = item.split("=", 1)
         with open(path) as f:
-            rr = sorted((float(r["t_s_s"]), float(r["E_red_Pa"]))
-                        for r in csv.DictReader(line for line in f if not line.startswith("#")))
-        ax.plot([x for x, _ in rr], [y / rr[0][1] for _, y in rr], "s--", label=label)
+            cr = list(csv.DictReader(line for line in f if not line.startswith("#")))
+        rr = sorted((float(r["t_s_s"]), float(r["E_red_Pa"])) for r in cr)
+        rr = [(x, y) for x, y in rr if math.isfinite(y)]
+        y0 = dict(rr).get(ts0, rr[0][1])    # the same reference t_s, if the series has it
+        line, = ax.plot([x for x, _ in rr], [y / y0 for _, y in rr], "s--", label=label)
+        if cr and "recovered" in cr[0]:
+            rc = sorted((float(r["t_s_s"]), float(r["recovered"])) for r in cr)
+            bx.plot([x for x, _ in rc], [y for _, y in rc], "s--", color=line.get_color(), label=label)
     ax.axhline(6.0, color="0.5", linestyle="--", label="experiment: up to x6 from 20 s to 180 s")
     ax.set_xlabel("sintering time $t_s$ (s)")
     ax.set_ylabel(f"$E_{{red}}$ / $E_{{red}}$({ts0:g} s)")
     ax.set_ylim(bottom=0.0)
-    ax.legend()
+    ax.legend(fontsize=8)
     ax.set_title(f"$E_{{red}}$({ts0:g} s) = {e0 * 1e-6:.3g} MPa")
+    bx.set_xlabel("sintering time $t_s$ (s)")
+    bx.set_ylabel("recovered fraction of the depth, $1 - h_r / h_{max}$")
+    bx.axhline(0.8, color="0.5", linestyle=":", label="60 s film \"nearly fully elastic\": 0.8 and above")
+    bx.set_ylim(0.0, 1.0)
+    bx.legend(fontsize=8)
+    bx.set_title("elastic recovery on unloading")
     fig.tight_layout()
     fig.savefig(a.out + "_ered.png", dpi=130)
     if any(r["hf_at_edge"] for _, r in rows):
