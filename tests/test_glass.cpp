@@ -329,7 +329,7 @@ TEST(GlassLaw, RollingNeckBendsWithTheNeckCubed)
 // the cooled state after read_restart: the file holds sinter + linear_history (5 values
 // per contact); sinter/glass + mindlin + rolling neck (8) reads them, with the rolling
 // slots at zero (cmake/patch-lammps.cmake), and converts the neck. The other way round
-// (8 values in the file, 5 in the pair style) is an ERROR.
+// (8 values in the file, 5 in the pair style) each contact reads its own first five.
 TEST(GlassLaw, RestartWithAnAddedRollingModel)
 {
   const double k1 = 1000, kcrit = 10000, phi = 0.2, fa = 1.0;
@@ -385,14 +385,14 @@ TEST(GlassLaw, RestartWithAnAddedRollingModel)
   EXPECT_NE(grow.find("changed the contact history from 8 to 11 values"), std::string::npos) << grow;
   delete lmp;
 
+  // fewer values per contact than the file (glass + mindlin, 5 of its 8): each contact
+  // reads its own first values (LAMMPS read the next contact's; a WARNING says so)
   lmp = open_lammps();
-  cmd(lmp, "read_restart " + file8);
-  cmd(lmp, "pair_coeff * * sinter 1000 0 10000 500 0.2 1 1 NULL 1 damping velocity" + tangential);
-  cmds(lmp, {"neighbor 1.0 bin", "timestep 1e-6"});
-  const std::string err = error_of(lmp, "run 0 post no");
-  EXPECT_NE(err.find("Restart file has 8 history values per contact"), std::string::npos) << err;
-  // not deleted: after an error in read_restart's history, pair granular's destructor
-  // looks for a fix that the failed replacement removed (the lmp binary aborts instead)
+  cmds(lmp, {"read_restart " + file8,
+             "pair_coeff * * " + glass + " tangential mindlin NULL 0 0.5", "neighbor 1.0 bin",
+             "timestep 1e-6", "thermo 1", "run 0 post no"});
+  EXPECT_NEAR(-gather(lmp, "f", 3)[0] / fs, 1.0, 1e-12);
+  delete lmp;
   std::remove(file.c_str());
   std::remove(file8.c_str());
 }
