@@ -69,6 +69,8 @@ done
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 layer=${layer:-$out/layer_$natoms}
+mkdir -p "$layer"
+layer=$(cd "$layer" && pwd)    # the runs below change folder
 python=/usr/bin/python3
 case $lmp in */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac   # the scripts change folder
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
