@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Convergence and control runs of the cooled-layer indentation (README.md, "Is it
-# converged?" and "What limits the recovery"). Each case is the default test of
-# run.sh with one setting changed, at t_s = 20 and 180 s (convergence) or 60 s
-# (controls), in OUT/<case>/; a table of all cases, with the base series of run.sh
+# converged?" and "What limits it"). Each case is the default test of run.sh with one
+# setting changed, at t_s = 20 and 180 s (rate, time step, servo, tip, sites, box
+# width, and the elastic limit) or 60 s (controls: one plastic mechanism removed at a
+# time, then both), in OUT/<case>/; a table of all cases, with the base series of run.sh
 # (OUT_MAIN = examples/indentation/out), is written to OUT/cases.csv, and the
 # controls to OUT/controls.png.
 # The sintered layers are those of run.sh (OUT_MAIN/layer_4900, and
