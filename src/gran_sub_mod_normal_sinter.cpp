@@ -37,7 +37,6 @@ using namespace Granular_NS;
 
 static constexpr int MAX_ITER = 100;
 
-
 enum { PSI_ZERO, PSI_ONE, PSI_HALF, PSI_GENERAL };
 
 /* ----------------------------------------------------------------------

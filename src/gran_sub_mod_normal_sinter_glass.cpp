@@ -28,8 +28,8 @@
 #include "gran_sub_mod_normal_sinter_glass.h"
 
 #include "error.h"
-#include "granular_model.h"
 #include "gran_sub_mod_tangential.h"
+#include "granular_model.h"
 #include "math_const.h"
 
 #include <cfloat>
@@ -116,7 +116,9 @@ void GranSubModNormalSinterGlass::state(double &delta, double &reff, double &del
     // delta_0 with F(delta; delta_0) = F_s: F falls with delta_0 (bisection to round-off;
     // a compressive F_s beyond Hertz's at delta_0 = 0 keeps delta_0 = 0)
     const double fs = history[1] * (delta - scale * history[0]) - fa_sinter;
-    auto g = [&](double d0) { return elastic_force(delta, reff, d0, BONDED) - fs; };
+    auto g = [&](double d0) {
+      return elastic_force(delta, reff, d0, BONDED) - fs;
+    };
     double lo = 0.0, hi = delta;
     if (fs < 0.0) {
       lo = delta;
@@ -135,7 +137,8 @@ void GranSubModNormalSinterGlass::state(double &delta, double &reff, double &del
     history[0] = delta0 / scale;
     history[1] = BONDED;
     GranSubMod *tangential = gm->tangential_model;
-    for (int i = 0; i < tangential->size_history; i++) gm->history[tangential->history_index + i] = 0.0;
+    for (int i = 0; i < tangential->size_history; i++)
+      gm->history[tangential->history_index + i] = 0.0;
   }
   delta0 = scale * history[0];
   flag = (history[1] == BONDED) ? BONDED : OPEN;

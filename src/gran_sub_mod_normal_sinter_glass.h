@@ -53,10 +53,10 @@ namespace Granular_NS {
     static constexpr double OPEN = -2.0;
 
    protected:
-    double Estar;          // E / (2 (1 - nu^2)): two spheres of the same material
-    double sigma_b, p_y;   // bond strength (tension), contact pressure limit
-    double fa_sinter;      // f_a of the sintered state: its force k (delta - delta_p) - f_a
-    double estar_mixed;    // E* of a mixed pair of types (0: not mixed)
+    double Estar;                 // E / (2 (1 - nu^2)): two spheres of the same material
+    double sigma_b, p_y;          // bond strength (tension), contact pressure limit
+    double fa_sinter;             // f_a of the sintered state: its force k (delta - delta_p) - f_a
+    double estar_mixed;           // E* of a mixed pair of types (0: not mixed)
     double Fel, a_now, a_bond;    // of the last contact: force, contact radius, bonded neck
 
     // the state of the contact in gm, as the pair law sees it (mirror image for walls)

@@ -22,8 +22,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -48,18 +48,21 @@ LAMMPS_NS::LAMMPS *contact(double delta, const std::string &normal, const std::s
   cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
   cmds(lmp, {TEMPERATURE_PROPERTY, "pair_style granular"});
   if (wall) {
-    cmds(lmp, {"create_atoms 1 single 0 0 " + num(R1 - delta), "set atom 1 diameter " + num(2 * R1),
-               "pair_coeff * * " + normal + " " + rest,
-               "fix wall all wall/gran granular " + normal + " " + rest + " zplane 0.0 NULL" +
-                   (rest.find("heat") != std::string::npos ? " temperature 300" : "")});
+    cmds(lmp,
+         {"create_atoms 1 single 0 0 " + num(R1 - delta), "set atom 1 diameter " + num(2 * R1),
+          "pair_coeff * * " + normal + " " + rest,
+          "fix wall all wall/gran granular " + normal + " " + rest + " zplane 0.0 NULL" +
+              (rest.find("heat") != std::string::npos ? " temperature 300" : "")});
   } else {
-    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(R1 + R2 - delta) + " 0 0",
-               "set atom 1 diameter " + num(2 * R1), "set atom 2 diameter " + num(2 * R2),
-               "pair_coeff * * " + normal + " " + rest});
+    cmds(lmp,
+         {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(R1 + R2 - delta) + " 0 0",
+          "set atom 1 diameter " + num(2 * R1), "set atom 2 diameter " + num(2 * R2),
+          "pair_coeff * * " + normal + " " + rest});
   }
-  cmds(lmp, {"set group all density " + num(RHO), "set group all temperature 300",
-             "velocity all set 0 0 0", "neighbor 0.5 bin", "timestep 1e-3",
-             "fix heat all heat/flow constant 1", "thermo 1"});
+  cmds(lmp,
+       {"set group all density " + num(RHO), "set group all temperature 300",
+        "velocity all set 0 0 0", "neighbor 0.5 bin", "timestep 1e-3",
+        "fix heat all heat/flow constant 1", "thermo 1"});
   return lmp;
 }
 
@@ -72,8 +75,8 @@ TEST_P(ContactRadius, SubModelsScaleWithTheNeck)
 {
   const bool wall = GetParam();
   const double delta = 0.01;
-  const double a_ref =
-      wall ? std::sqrt(delta * (2 * R1 - delta)) : lens_radius(R1, R2, R1 + R2 - delta);
+  const double a_ref = wall ? std::sqrt(delta * (2 * R1 - delta))
+                            : lens_radius(R1, R2, R1 + R2 - delta);
   const double m1 = sphere_mass(R1);
   const double meff = wall ? m1 : m1 * sphere_mass(R2) / (m1 + sphere_mass(R2));
   const char *where = wall ? "wall" : "pair";
@@ -82,7 +85,8 @@ TEST_P(ContactRadius, SubModelsScaleWithTheNeck)
   // contact in the setup of run 0, where no history changes)
   {
     const double eta = 5.0, v = 0.2;
-    auto *lmp = contact(delta, SINTER, "damping viscoelastic tangential linear_nohistory 0 0", wall);
+    auto *lmp =
+        contact(delta, SINTER, "damping viscoelastic tangential linear_nohistory 0 0", wall);
     cmd(lmp, "run 0 post no");
     const double f0 = gather(lmp, "f", 3)[wall ? 2 : 0];
     cmd(lmp, wall ? "velocity all set 0 0 " + num(-v) : "set atom 2 vx " + num(-v));
@@ -111,10 +115,11 @@ TEST_P(ContactRadius, SubModelsScaleWithTheNeck)
   // torque = 0.5 k_t a^2 w dt
   {
     const double k = 50.0, w = 0.01, dt = 1e-3;
-    auto *lmp = contact(
-        delta, SINTER, "damping viscoelastic tangential mindlin 50 0 0.5 twisting marshall", wall);
+    auto *lmp = contact(delta, SINTER,
+                        "damping viscoelastic tangential mindlin 50 0 0.5 twisting marshall", wall);
     const int axis = wall ? 2 : 0;
-    cmd(lmp, std::string(wall ? "set atom 1 omega 0 0 " : "set atom 2 omega ") +
+    cmd(lmp,
+        std::string(wall ? "set atom 1 omega 0 0 " : "set atom 2 omega ") +
             (wall ? num(w) : num(w) + " 0 0"));
     cmd(lmp, "run 1 post no");
     const double tq = std::fabs(gather(lmp, "torque", 3)[axis]);
@@ -205,8 +210,8 @@ const Glass GLASS{3.0e4, 0.35, 400.0, 1000.0};
 
 std::string glass_words(const Glass &g, double fa)
 {
-  return "sinter/glass " + num(g.E) + " 0 " + num(g.nu) + " " + num(g.sigma_b) + " " +
-      num(g.p_y) + " " + num(fa) + " damping viscoelastic tangential linear_nohistory 0 0";
+  return "sinter/glass " + num(g.E) + " 0 " + num(g.nu) + " " + num(g.sigma_b) + " " + num(g.p_y) +
+      " " + num(fa) + " damping viscoelastic tangential linear_nohistory 0 0";
 }
 
 TEST(GlassLaw, FromTheSinteredNeckThroughYieldBreakAndReload)
@@ -217,12 +222,12 @@ TEST(GlassLaw, FromTheSinteredNeckThroughYieldBreakAndReload)
   const double k = k1 + (kcrit - k1) * dp / phi;
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2 0 0",
-             "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
-             "pair_style granular",
-             "pair_coeff * * " + sinter_model(k1, 0, kcrit, 500, phi, 1, fa, "NULL", 1),
-             "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes", "timestep 1e-6",
-             "compute pl all pair/local p13 p14 p15", "thermo 1"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2 0 0", "set type 1 diameter 2.0",
+        "set type 1 density 1.0", "velocity all set 0 0 0", "pair_style granular",
+        "pair_coeff * * " + sinter_model(k1, 0, kcrit, 500, phi, 1, fa, "NULL", 1),
+        "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes", "timestep 1e-6",
+        "compute pl all pair/local p13 p14 p15", "thermo 1"});
   auto at = [&](double d) {
     cmd(lmp, "set atom 2 x " + num(2.0 - d));
     cmd(lmp, "run 1 post no");
@@ -270,10 +275,11 @@ TEST(GlassLaw, NewContactIsHertzUntilThePressureLimit)
 {
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2.1 0 0",
-             "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
-             "pair_style granular", "pair_coeff * * " + glass_words(GLASS, 1.0),
-             "neighbor 1.0 bin", "timestep 1e-6", "thermo 1"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2.1 0 0", "set type 1 diameter 2.0",
+        "set type 1 density 1.0", "velocity all set 0 0 0", "pair_style granular",
+        "pair_coeff * * " + glass_words(GLASS, 1.0), "neighbor 1.0 bin", "timestep 1e-6",
+        "thermo 1"});
   // Hertz: F = 4/3 E* sqrt(R_eff) delta^1.5; its mean pressure reaches p_y at
   // delta_y = R_eff (3 pi p_y / (4 E*))^2
   const double dy = GLASS.reff() * std::pow(3.0 * M_PI * GLASS.p_y / (4.0 * GLASS.estar()), 2);
@@ -311,14 +317,16 @@ TEST(GlassLaw, RollingNeckBendsWithTheNeckCubed)
   for (const double w : {1e-2, 1e3}) {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
-    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(2.0 - delta) + " 0 0",
-               "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
-               "pair_style granular",
-               "pair_coeff * * " + glass_words(GLASS, 1.0) + " rolling neck NULL 0",
-               "set atom 2 omega 0 " + num(w) + " 0", "neighbor 1.0 bin", "timestep 1e-3",
-               "thermo 1", "run 1 post no"});
+    cmds(lmp,
+         {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(2.0 - delta) + " 0 0",
+          "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
+          "pair_style granular",
+          "pair_coeff * * " + glass_words(GLASS, 1.0) + " rolling neck NULL 0",
+          "set atom 2 omega 0 " + num(w) + " 0", "neighbor 1.0 bin", "timestep 1e-3", "thermo 1",
+          "run 1 post no"});
     const double m = std::fabs(gather(lmp, "torque", 3)[1]);
-    const double expected = std::min(4.0 / 3.0 * GLASS.estar() * a * a * a * w * 1e-3, a * force / 4.0);
+    const double expected =
+        std::min(4.0 / 3.0 * GLASS.estar() * a * a * a * w * 1e-3, a * force / 4.0);
     report("rolling neck, w dt = " + num(w * 1e-3) + ": M / expected - 1", m / expected - 1);
     EXPECT_NEAR(m / expected, 1.0, 1e-9) << "w " << w;
     EXPECT_EQ(w > 1.0, expected == a * force / 4.0);    // the second rotation hits the limit
@@ -339,13 +347,13 @@ TEST(GlassLaw, RestartWithAnAddedRollingModel)
   {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
-    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2 0 0",
-               "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
-               "pair_style granular",
-               "pair_coeff * * sinter 1000 0 10000 500 0.2 1 1 NULL 1 damping velocity" + tangential,
-               "neighbor 1.0 bin", "timestep 1e-6", "compute pl all pair/local p13 p14",
-               "compute pr all reduce max c_pl[1] c_pl[2] inputs local",
-               "thermo_style custom step c_pr[1] c_pr[2]", "thermo 1"});
+    cmds(lmp,
+         {"create_atoms 1 single 0 0 0", "create_atoms 1 single 2 0 0", "set type 1 diameter 2.0",
+          "set type 1 density 1.0", "velocity all set 0 0 0", "pair_style granular",
+          "pair_coeff * * sinter 1000 0 10000 500 0.2 1 1 NULL 1 damping velocity" + tangential,
+          "neighbor 1.0 bin", "timestep 1e-6", "compute pl all pair/local p13 p14",
+          "compute pr all reduce max c_pl[1] c_pl[2] inputs local",
+          "thermo_style custom step c_pr[1] c_pr[2]", "thermo 1"});
     for (int i = 1; i <= 50; i++) {
       cmd(lmp, "set atom 2 x " + num(2.0 - 0.1 * i / 50));
       cmd(lmp, "run 1 post no");
@@ -361,11 +369,13 @@ TEST(GlassLaw, RestartWithAnAddedRollingModel)
   auto *lmp = open_lammps();
   const std::string glass = "sinter/glass " + num(GLASS.E) + " 0 " + num(GLASS.nu) + " " +
       num(GLASS.sigma_b) + " " + num(GLASS.p_y) + " 1 damping viscoelastic";
-  cmds(lmp, {"read_restart " + file,
-             "pair_coeff * * " + glass + " tangential mindlin NULL 0 0.5 rolling neck NULL 0",
-             "compute pl all pair/local p13 p14 p15", "compute pr all reduce max c_pl[1] c_pl[2] c_pl[3] inputs local",
-             "thermo_style custom step c_pr[1] c_pr[2] c_pr[3]", "neighbor 1.0 bin", "timestep 1e-6",
-             "thermo 1", "run 1 post no"});
+  cmds(lmp,
+       {"read_restart " + file,
+        "pair_coeff * * " + glass + " tangential mindlin NULL 0 0.5 rolling neck NULL 0",
+        "compute pl all pair/local p13 p14 p15",
+        "compute pr all reduce max c_pl[1] c_pl[2] c_pl[3] inputs local",
+        "thermo_style custom step c_pr[1] c_pr[2] c_pr[3]", "neighbor 1.0 bin", "timestep 1e-6",
+        "thermo 1", "run 1 post no"});
   const double fs = k * (0.09 - dp) - fa, d0 = eval(lmp, "c_pr[1]");
   const double d0_ref = GLASS.rest_overlap(0.09, fs);
   report("after read_restart: delta_0 / reference - 1", d0 / d0_ref - 1);
@@ -379,18 +389,20 @@ TEST(GlassLaw, RestartWithAnAddedRollingModel)
   cmd(lmp, "write_restart " + file8);
   // in the same session, more history values than the pair style was created with
   // are an ERROR (they overran each contact's values in LAMMPS)
-  cmd(lmp, "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping viscoelastic "
-           "tangential mindlin NULL 0 0.5 rolling neck NULL 0 twisting marshall");
+  cmd(lmp,
+      "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping viscoelastic "
+      "tangential mindlin NULL 0 0.5 rolling neck NULL 0 twisting marshall");
   const std::string grow = error_of(lmp, "run 0 post no");
-  EXPECT_NE(grow.find("changed the contact history from 8 to 11 values"), std::string::npos) << grow;
+  EXPECT_NE(grow.find("changed the contact history from 8 to 11 values"), std::string::npos)
+      << grow;
   delete lmp;
 
   // fewer values per contact than the file (glass + mindlin, 5 of its 8): each contact
   // reads its own first values (LAMMPS read the next contact's; a WARNING says so)
   lmp = open_lammps();
-  cmds(lmp, {"read_restart " + file8,
-             "pair_coeff * * " + glass + " tangential mindlin NULL 0 0.5", "neighbor 1.0 bin",
-             "timestep 1e-6", "thermo 1", "run 0 post no"});
+  cmds(lmp,
+       {"read_restart " + file8, "pair_coeff * * " + glass + " tangential mindlin NULL 0 0.5",
+        "neighbor 1.0 bin", "timestep 1e-6", "thermo 1", "run 0 post no"});
   EXPECT_NEAR(-gather(lmp, "f", 3)[0] / fs, 1.0, 1e-12);
   delete lmp;
   std::remove(file.c_str());
@@ -413,17 +425,19 @@ TEST(GlassLaw, BadCoefficientsEndInAnError)
   for (const auto &c : cases) {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
-    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
-               "set type 1 diameter 2.0", "set type 1 density 1.0", "pair_style granular"});
+    cmds(lmp,
+         {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0", "set type 1 diameter 2.0",
+          "set type 1 density 1.0", "pair_style granular"});
     std::string words = c.first, rolling;
     const auto at = words.find(" rolling");
     if (at != std::string::npos) {
       rolling = words.substr(at);
       words = words.substr(0, at);
     }
-    const std::string err = error_of(lmp, "pair_coeff * * " + words +
-                                              " damping viscoelastic tangential linear_nohistory 0 0" +
-                                              rolling);
+    const std::string err =
+        error_of(lmp,
+                 "pair_coeff * * " + words +
+                     " damping viscoelastic tangential linear_nohistory 0 0" + rolling);
     EXPECT_NE(err.find(c.second), std::string::npos) << c.first << ": " << err;
     delete lmp;
   }

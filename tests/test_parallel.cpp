@@ -98,11 +98,12 @@ Result run_glass(MPI_Comm comm, const std::string &newton, const std::string &pr
   const std::string glass = "sinter/glass 3000 80 0.35 40 100 1 damping viscoelastic "
                             "tangential mindlin NULL 0.5 0.5";
   lmp = open_lammps(comm);
-  cmds(lmp, {"read_restart " + file, "pair_coeff * * " + glass + " rolling neck NULL 0.5",
-             "fix wall all wall/gran granular " + glass + " zplane -0.95 " + num(1.95 * 3 + 0.9),
-             "fix 1 all nve/sphere", "fix load all addforce 0 0 -20", "timestep 0.002",
-             "neighbor 0.3 bin", "compute neck all neck/radius",
-             "thermo_style custom step c_neck[*]", "thermo 100", "run 1500"});
+  cmds(lmp,
+       {"read_restart " + file, "pair_coeff * * " + glass + " rolling neck NULL 0.5",
+        "fix wall all wall/gran granular " + glass + " zplane -0.95 " + num(1.95 * 3 + 0.9),
+        "fix 1 all nve/sphere", "fix load all addforce 0 0 -20", "timestep 0.002",
+        "neighbor 0.3 bin", "compute neck all neck/radius", "thermo_style custom step c_neck[*]",
+        "thermo 100", "run 1500"});
   Result r;
   r.x = gather(lmp, "x", 3);
   for (int k = 0; k < 5; k++) r.neck[k] = eval(lmp, "c_neck[" + std::to_string(k + 1) + "]");
