@@ -50,7 +50,7 @@ GranSubModNormalSinterGlass::GranSubModNormalSinterGlass(GranularModel *gm, LAMM
   material_properties = 1;
   nsvector = 3;
   Estar = sigma_b = p_y = fa_sinter = 0.0;
-  Fel = a_now = a_bond = 0.0;
+  Fel = a_bond = 0.0;
   estar_mixed = 0.0;
 }
 
@@ -117,7 +117,7 @@ void GranSubModNormalSinterGlass::state(double &delta, double &reff, double &del
     // a compressive F_s beyond Hertz's at delta_0 = 0 keeps delta_0 = 0)
     const double fs = history[1] * (delta - scale * history[0]) - fa_sinter;
     auto g = [&](double d0) {
-      return elastic_force(delta, reff, d0, BONDED) - fs;
+      return elastic_force(delta, reff, d0, rest_neck(d0), BONDED) - fs;
     };
     double lo = 0.0, hi = delta;
     if (fs < 0.0) {
@@ -149,21 +149,21 @@ void GranSubModNormalSinterGlass::state(double &delta, double &reff, double &del
    none for a contact new in the glassy state (delta_0 = 0)
 ------------------------------------------------------------------------- */
 
-double GranSubModNormalSinterGlass::contact_radius(double delta, double reff, double delta0,
-                                                   double flag) const
+double GranSubModNormalSinterGlass::rest_neck(double delta0) const
 {
-  const bool wall = (gm->contact_type != PAIR);
-  const double ri = gm->radi, rj = wall ? gm->radi : gm->radj;
-  const double a0 = neck_radius(ri, rj, delta0);
+  return neck_radius(gm->radi, (gm->contact_type != PAIR) ? gm->radi : gm->radj, delta0);
+}
+
+double GranSubModNormalSinterGlass::contact_radius(double delta, double reff, double delta0,
+                                                   double a0, double flag) const
+{
   if (delta >= delta0) return sqrt(a0 * a0 + reff * (delta - delta0));
   return (flag == BONDED) ? a0 : 0.0;
 }
 
 double GranSubModNormalSinterGlass::elastic_force(double delta, double reff, double delta0,
-                                                  double flag) const
+                                                  double a0, double flag) const
 {
-  const bool wall = (gm->contact_type != PAIR);
-  const double a0 = neck_radius(gm->radi, wall ? gm->radi : gm->radj, delta0);
   if (delta >= delta0) {
     const double a = sqrt(a0 * a0 + reff * (delta - delta0));
     return 4.0 * Estar * (a * a * a - a0 * a0 * a0) / (3.0 * reff);
@@ -177,7 +177,8 @@ double GranSubModNormalSinterGlass::calculate_contact_radius()
 {
   double delta, reff, delta0, flag;
   state(delta, reff, delta0, flag);
-  return contact_radius(delta, reff, delta0, flag);    // a wall's: that of its mirror pair
+  // a wall's: that of its mirror pair
+  return contact_radius(delta, reff, delta0, rest_neck(delta0), flag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -189,17 +190,18 @@ double GranSubModNormalSinterGlass::calculate_forces()
   double delta, reff, delta0, flag;
   state(delta, reff, delta0, flag);
 
-  double f = elastic_force(delta, reff, delta0, flag);
-  double a = contact_radius(delta, reff, delta0, flag);
+  double a0 = rest_neck(delta0);
+  double f = elastic_force(delta, reff, delta0, a0, flag);
+  double a = contact_radius(delta, reff, delta0, a0, flag);
 
   if (f > p_y * MY_PI * a * a) {
     // plastic flattening: delta_0 in (delta_0, delta) where the pressure is p_y;
     // g = F - p_y pi a^2 falls from > 0 to -p_y pi a_0(delta)^2 < 0 (regula falsi,
     // Illinois variant)
-    const double rj = wall ? gm->radi : gm->radj;
     auto g = [&](double d0) {
-      const double a0 = neck_radius(gm->radi, rj, d0);
-      return elastic_force(delta, reff, d0, flag) - p_y * MY_PI * (a0 * a0 + reff * (delta - d0));
+      const double n0 = rest_neck(d0);
+      return elastic_force(delta, reff, d0, n0, flag) -
+          p_y * MY_PI * (n0 * n0 + reff * (delta - d0));
     };
     double lo = delta0, hi = delta, glo = g(lo), ghi = g(hi);
     int side = 0;
@@ -219,11 +221,11 @@ double GranSubModNormalSinterGlass::calculate_forces()
       }
     }
     delta0 = 0.5 * (lo + hi);
-    a = contact_radius(delta, reff, delta0, flag);
+    a0 = rest_neck(delta0);
+    a = contact_radius(delta, reff, delta0, a0, flag);
     f = p_y * MY_PI * a * a;
   }
 
-  const double a0 = neck_radius(gm->radi, wall ? gm->radi : gm->radj, delta0);
   if (flag == BONDED && f < -sigma_b * MY_PI * a0 * a0) {
     flag = OPEN;    // the neck breaks; it keeps its flattening delta_0
     f = 0.0;
@@ -243,7 +245,6 @@ double GranSubModNormalSinterGlass::calculate_forces()
   }
 
   Fel = f;
-  a_now = a;
   a_bond = (flag == BONDED) ? a0 : 0.0;
   if (gm->calculate_svector) {
     gm->svector[index_svector] = delta0 / scale;

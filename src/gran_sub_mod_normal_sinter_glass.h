@@ -53,16 +53,17 @@ namespace Granular_NS {
     static constexpr double OPEN = -2.0;
 
    protected:
-    double Estar;                 // E / (2 (1 - nu^2)): two spheres of the same material
-    double sigma_b, p_y;          // bond strength (tension), contact pressure limit
-    double fa_sinter;             // f_a of the sintered state: its force k (delta - delta_p) - f_a
-    double estar_mixed;           // E* of a mixed pair of types (0: not mixed)
-    double Fel, a_now, a_bond;    // of the last contact: force, contact radius, bonded neck
+    double Estar;           // E / (2 (1 - nu^2)): two spheres of the same material
+    double sigma_b, p_y;    // bond strength (tension), contact pressure limit
+    double fa_sinter;       // f_a of the sintered state: its force k (delta - delta_p) - f_a
+    double estar_mixed;     // E* of a mixed pair of types (0: not mixed)
+    double Fel, a_bond;     // of the last contact: force, bonded neck radius (or 0)
 
     // the state of the contact in gm, as the pair law sees it (mirror image for walls)
     void state(double &delta, double &reff, double &delta0, double &flag);
-    double contact_radius(double delta, double reff, double delta0, double flag) const;
-    double elastic_force(double delta, double reff, double delta0, double flag) const;
+    double rest_neck(double delta0) const;    // a_0: the lens neck at delta_0
+    double contact_radius(double delta, double reff, double delta0, double a0, double flag) const;
+    double elastic_force(double delta, double reff, double delta0, double a0, double flag) const;
   };
 
 }    // namespace Granular_NS
