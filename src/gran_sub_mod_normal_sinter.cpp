@@ -78,6 +78,8 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   dt_checked = -1.0;
   meff_warn = 0.0;
   Fep = 0.0;
+  inv_rp_ref = 0.0;
+  fa_contact = 0.0;
   temperature_dependent = 0;
   contact_force = &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 0>;
 
@@ -122,6 +124,7 @@ void GranSubModNormalSinter::coeffs_to_local()
   inv_phi = 1.0 / phi;
   phin = pow(phi, n);
   inv_fa_tau = (tau_s > 0.0) ? 1.0 / (fa * tau_s) : 0.0;
+  fa_contact = fa;
   dt_checked = -1.0;
   if (psi == 0.0)
     psi_case = PSI_ZERO;
@@ -145,6 +148,19 @@ void GranSubModNormalSinter::coeffs_to_local()
       {&S::contact_force_t<PSI_GENERAL, 0>, &S::contact_force_t<PSI_GENERAL, 1>,
        &S::contact_force_t<PSI_GENERAL, 2>, &S::contact_force_t<PSI_GENERAL, 3>}};
   contact_force = table[psi_case][n_case];
+}
+
+/* ----------------------------------------------------------------------
+   the /size variants: coefficient INDEX is r_ref, the r_p at which f_a and
+   tau_s are given (after the model's own coefficients were read)
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::read_reference_size(int index)
+{
+  const double r_ref = coeffs[index];
+  if (!(r_ref > 0.0))
+    error->all(FLERR, "Illegal {} normal model: r_ref = {} must be > 0", name, r_ref);
+  inv_rp_ref = 1.0 / r_ref;
 }
 
 /* ----------------------------------------------------------------------
@@ -344,6 +360,9 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
   const double delta = scale * gm->delta;
   double *history = &gm->history[history_index];
   double delta_p = scale * history[0];
+  // f_a ~ R_eff (JKR pull-off) and tau_s ~ r_p (Frenkel: tau_s = 2 eta r / (3 gamma))
+  const double size = size_factor(rp);
+  fa_contact = fa * size;
 
   Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
 
@@ -364,7 +383,9 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     // in two is one run. The branches are applied again to the sintered delta_p
     // (a projection: a second call at the same delta changes nothing).
     if (tau_s > 0.0) {
-      const double rate = temperature_dependent ? sintering_rate() : inv_fa_tau;
+      // rate = 1 / (f_a tau_s) of the contact
+      const double rate =
+          (temperature_dependent ? sintering_rate() : inv_fa_tau) / (size * size);
       delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, rate, gm->dt);
       Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
     }
@@ -379,7 +400,7 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     gm->svector[index_svector + 2] = calculate_contact_radius();
   }
 
-  return Fep - fa;
+  return Fep - fa_contact;
 }
 
 /* ----------------------------------------------------------------------
@@ -400,7 +421,7 @@ double GranSubModNormalSinter::calculate_contact_radius()
 
 void GranSubModNormalSinter::set_fncrit()
 {
-  Fncrit = fabs(Fep + fa);
+  Fncrit = fabs(Fep + fa_contact);
 }
 
 /* ----------------------------------------------------------------------

@@ -49,6 +49,13 @@ namespace Granular_NS {
    protected:
     double k1, kcrit, kc, phi, psi, fa, tau_s, n;       // coefficients
     double dk, invn, inv_phi, phin, inv_fa_tau, Fep;    // derived in coeffs_to_local()
+    // size scaling (the /size variants): f_a and tau_s are those of a contact with
+    // r_p = r_ref, and a contact of r_p has f_a (r_p / r_ref) and tau_s (r_p / r_ref);
+    // inv_rp_ref = 1 / r_ref, 0: no scaling
+    double inv_rp_ref;
+    double fa_contact;    // f_a of the last contact computed
+    void read_reference_size(int index);
+    double size_factor(double rp) const { return (inv_rp_ref > 0.0) ? rp * inv_rp_ref : 1.0; }
     int psi_case;         // which closed form the plastic branches use
     double dt_warned;     // time step of the last warning (0: none yet)
     double dt_checked;    // time step meff_warn was computed for

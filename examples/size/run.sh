@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# Figure 3 of the paper: E_red after 60 s at T_hold = 90..110 C (heating at
+# 15 C/min, quench, the cooled indentation) for r = 0.25, 0.5, 0.75, 1.5, 2 um,
+# and the surface-force / viscous split of the neck at 110 C (the critical radius).
+# For each radius: a parameter set per temperature (tools/make_potentials.py), one
+# deposited layer; for each (r, T): heating (examples/heating/in.heating), then
+# indentation at SITES sites (examples/indentation/in.indent, load control); at
+# 110 C also the run without viscous sintering (tau_s = 1e30 s). The geometry
+# scales with r (tools/size_series.py setup has the rules). Every file that
+# exists is reused: a second call only redoes what is missing.
+# usage: run.sh [options]
+#   --lmp PATH        LAMMPS binary (default: build/lmp of this project)
+#   --out DIR         output folder (default: examples/size/out)
+#   --jobs N          cases run at once, one rank each (default: the number of cores)
+#   --radii "R .."    particle radii in um (default "0.25 0.5 0.75 1.5 2")
+#   --temps "T .."    hold temperatures in C (default "90 95 100 105 110")
+#   --natoms N        particles per layer (default 1000)
+#   --sites N         indentation sites per layer, 1..3 (default 3)
+#   --hold S          hold time in s (default 60)
+#   --tc S            collision time in s (default 0.01; dt = tc / 25)
+# Writes OUT/size.csv (E_red per radius and temperature), OUT/figure3.png,
+# OUT/split.csv and OUT/split.png (surface-force and viscous parts at 110 C), and
+# per case OUT/rR/TT.csv (the heating run), OUT/rR/TT_siteK_fd.txt (force-depth).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+python=/usr/bin/python3
+lmp=$top/build/lmp out=$here/out jobs=$(nproc) radii="0.25 0.5 0.75 1.5 2"
+temps="90 95 100 105 110" natoms=1000 sites=3 hold=60 tc=0.01
+if [ "${1:-}" = __job ]; then
+  # a job of the stages below: the settings come from the main call
+  job=1; shift
+  lmp=$SIZE_LMP out=$SIZE_OUT natoms=$SIZE_NATOMS hold=$SIZE_HOLD tc=$SIZE_TC
+else
+  job=0
+fi
+while [ $job = 0 ] && [ $# -gt 0 ]; do
+  case "$1" in
+    --lmp) lmp=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    --radii) radii=$2; shift 2 ;;
+    --temps) temps=$2; shift 2 ;;
+    --natoms) natoms=$2; shift 2 ;;
+    --sites) sites=$2; shift 2 ;;
+    --hold) hold=$2; shift 2 ;;
+    --tc) tc=$2; shift 2 ;;
+    -h|--help) sed -n '2,/^set -e/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+    *) echo "ERROR: run.sh: unknown option $1 (--help lists them)" >&2; exit 2 ;;
+  esac
+done
+
+# one job: deposit R | heat R T [nosinter] | indent R T SITE (settings in the environment)
+if [ $job = 1 ]; then
+  what=$1 r=$2
+  cd "$out/r$r"
+  eval "$("$python" "$top/tools/size_series.py" setup --radius "$r" --natoms "$natoms")"
+  dt=$("$python" -c "print($tc / 25)")
+  t0=$(date +%s)
+  case $what in
+    deposit)
+      params=$out/params/ps_90C_r${r}um.lmp
+      "$lmp" -in "$top/examples/layer/in.deposit" -log log.deposit -screen none \
+        -var potentials "$top/potentials" -var params "$params" -var natoms "$natoms" \
+        -var L "$L" -var dt "$dt" -var restart deposit.restart
+      echo "[size] r = $r um: deposited $natoms particles, box $L m ($(( $(date +%s) - t0 )) s)" ;;
+    heat)
+      T=$3 extra=() name=T$3
+      if [ "${4:-}" = nosinter ]; then extra=(-var ps_tau1 1e30); name=T${3}_nosinter; fi
+      "$lmp" -in "$top/examples/heating/in.heating" -log "log.$name" -screen none \
+        -var potentials "$top/potentials" -var params "$out/params/ps_${T}C_r${r}um.lmp" \
+        -var restart deposit.restart -var name "$name" -var lateral fixed -var dt "$dt" \
+        -var T_start "$("$python" -c "print($T + 273.15 - 10)")" \
+        -var T_hold "$("$python" -c "print($T + 273.15)")" -var hold "$hold" \
+        -var h1 1e9 -var h2 1e9 "${extra[@]}"
+      echo "[size] r = $r um, $T C${4:+ ($4)}: heated, held $hold s, quenched: $(tail -1 "$name.csv" | cut -d, -f5) x/r_p ($(( $(date +%s) - t0 )) s)" ;;
+    indent)
+      T=$3 k=$4 name=T$3_site$4
+      params=$out/params/ps_${T}C_r${r}um.lmp
+      off=(${site_offsets[$k]})
+      "$lmp" -in "$top/examples/indentation/in.indent" -log "log.$name" -screen none \
+        -var potentials "$top/potentials" -var params "$params" -var glass_params "$params" \
+        -var restart "T${T}_quenched.restart" -var name "$name" -var dt "$dt" -var R "$R_tip" \
+        -var load "$load" -var rate "$rate" -var S_floor "$S_floor" -var v_max "$v_max" \
+        -var x_off "${off[0]}" -var y_off "${off[1]}"
+      "$python" "$top/tools/indentation.py" depth --disc "$disc" --spacing "$spacing" \
+        "$name.txt" "${name}_start.dump" "${name}_fd.txt" > /dev/null
+      rm -f "${name}_start.dump" "${name}_deepest.dump"
+      echo "[size] r = $r um, $T C, site $k: indented ($(( $(date +%s) - t0 )) s)" ;;
+  esac
+  exit 0
+fi
+
+[ -x "$lmp" ] || { echo "ERROR: run.sh: no LAMMPS binary $lmp (build it first, README.md)" >&2; exit 2; }
+case $lmp in */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac
+[ "$sites" -ge 1 ] && [ "$sites" -le 3 ] || { echo "ERROR: run.sh: --sites must be 1, 2 or 3" >&2; exit 2; }
+mkdir -p "$out/params"
+out=$(cd "$out" && pwd)
+export SIZE_LMP=$lmp SIZE_OUT=$out SIZE_NATOMS=$natoms SIZE_HOLD=$hold SIZE_TC=$tc
+start=$(date +%s)
+
+# parameter sets: one per radius and temperature (90 C also deposits the layer)
+for r in $radii; do
+  mkdir -p "$out/r$r"
+  for T in $temps 90; do
+    f=$out/params/ps_${T}C_r${r}um.lmp
+    [ -f "$f" ] || "$python" "$top/tools/make_potentials.py" --radius "${r}um" --tc "$tc" \
+      --t-hold "$hold" --temperature "$("$python" -c "print($T + 273.15)")" --out "$f"
+  done
+done
+echo "[size] parameter sets in $out/params; $jobs cases at a time"
+
+# each stage's jobs run $jobs at a time; a job whose output exists is skipped
+stage() {
+  local list=$1
+  if [ -s "$list" ]; then
+    xargs -P "$jobs" -L 1 bash "$0" __job < "$list" || { echo "ERROR: run.sh: a case failed (its log.* in $out/r*)" >&2; exit 1; }
+  fi
+}
+jobs_file=$(mktemp); trap 'rm -f "$jobs_file"' EXIT
+: > "$jobs_file"
+for r in $radii; do [ -f "$out/r$r/deposit.restart" ] || echo "deposit $r" >> "$jobs_file"; done
+stage "$jobs_file"
+: > "$jobs_file"
+for r in $radii; do
+  for T in $temps; do [ -f "$out/r$r/T${T}_quenched.restart" ] || echo "heat $r $T" >> "$jobs_file"; done
+  case " $temps " in *" 110 "*)
+    [ -f "$out/r$r/T110_nosinter_quenched.restart" ] || echo "heat $r 110 nosinter" >> "$jobs_file" ;;
+  esac
+done
+stage "$jobs_file"
+: > "$jobs_file"
+for r in $radii; do for T in $temps; do for k in $(seq 1 "$sites"); do
+  [ -f "$out/r$r/T${T}_site${k}_fd.txt" ] || echo "indent $r $T $k" >> "$jobs_file"
+done; done; done
+stage "$jobs_file"
+
+"$python" "$top/tools/size_series.py" summary --out "$out" --radii "$radii" --temps "$temps" \
+  --sites "$sites" --natoms "$natoms"
+echo "[size] done in $(( $(date +%s) - start )) s: $out/size.csv, $out/figure3.png, $out/split.csv"

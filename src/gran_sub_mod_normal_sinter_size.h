@@ -1,0 +1,56 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the lammps-sinter package, distributed under the
+   GNU General Public License, as LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef GRAN_SUB_MOD_CLASS
+// clang-format off
+GranSubModStyle(sinter/size,GranSubModNormalSinterSize,NORMAL);
+GranSubModStyle(sinter/wlf/size,GranSubModNormalSinterWLFSize,NORMAL);
+GranSubModStyle(sinter/glass/size,GranSubModNormalSinterGlassSize,NORMAL);
+// clang-format on
+#else
+
+#ifndef GRAN_SUB_MOD_NORMAL_SINTER_SIZE_H
+#define GRAN_SUB_MOD_NORMAL_SINTER_SIZE_H
+
+#include "gran_sub_mod_normal_sinter_glass.h"
+#include "gran_sub_mod_normal_sinter_wlf.h"
+
+namespace LAMMPS_NS {
+namespace Granular_NS {
+
+  /* Size-dependent contacts in a polydisperse packing of one atom type: the
+     coefficients of sinter, sinter/wlf and sinter/glass, then r_ref. f_a and
+     tau_s are those of a contact with r_p = 2 R_eff = r_ref; a contact of r_p
+     has the JKR pull-off f_a (r_p / r_ref) (f_a = 3 pi gamma R_eff) and the
+     Frenkel time tau_s (r_p / r_ref) (tau_s = 2 eta r / (3 gamma)). The glassy
+     variant freezes a neck with the f_a its sintered state had.               */
+
+  class GranSubModNormalSinterSize : public GranSubModNormalSinter {
+   public:
+    GranSubModNormalSinterSize(class GranularModel *, class LAMMPS *);
+    void coeffs_to_local() override;
+  };
+
+  class GranSubModNormalSinterWLFSize : public GranSubModNormalSinterWLF {
+   public:
+    GranSubModNormalSinterWLFSize(class GranularModel *, class LAMMPS *);
+    void coeffs_to_local() override;
+  };
+
+  class GranSubModNormalSinterGlassSize : public GranSubModNormalSinterGlass {
+   public:
+    GranSubModNormalSinterGlassSize(class GranularModel *, class LAMMPS *);
+    void coeffs_to_local() override;
+  };
+
+}    // namespace Granular_NS
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
