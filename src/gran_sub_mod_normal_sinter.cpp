@@ -384,8 +384,7 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     // (a projection: a second call at the same delta changes nothing).
     if (tau_s > 0.0) {
       // rate = 1 / (f_a tau_s) of the contact
-      const double rate =
-          (temperature_dependent ? sintering_rate() : inv_fa_tau) / (size * size);
+      const double rate = (temperature_dependent ? sintering_rate() : inv_fa_tau) / (size * size);
       delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, rate, gm->dt);
       Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
     }

@@ -115,7 +115,8 @@ void GranSubModNormalSinterGlass::state(double &delta, double &reff, double &del
   if (history[1] > 0.0) {
     // delta_0 with F(delta; delta_0) = F_s: F falls with delta_0 (bisection to round-off;
     // a compressive F_s beyond Hertz's at delta_0 = 0 keeps delta_0 = 0)
-    const double fs = history[1] * (delta - scale * history[0]) - fa_sinter * size_factor(2.0 * reff);
+    const double fs =
+        history[1] * (delta - scale * history[0]) - fa_sinter * size_factor(2.0 * reff);
     auto g = [&](double d0) {
       return elastic_force(delta, reff, d0, rest_neck(d0), BONDED) - fs;
     };

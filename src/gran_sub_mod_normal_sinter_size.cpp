@@ -45,8 +45,7 @@ void GranSubModNormalSinterWLFSize::coeffs_to_local()
 
 /* ---------------------------------------------------------------------- */
 
-GranSubModNormalSinterGlassSize::GranSubModNormalSinterGlassSize(GranularModel *gm,
-                                                                 LAMMPS *lmp) :
+GranSubModNormalSinterGlassSize::GranSubModNormalSinterGlassSize(GranularModel *gm, LAMMPS *lmp) :
     GranSubModNormalSinterGlass(gm, lmp)
 {
   num_coeffs += 1;

@@ -133,6 +133,53 @@ TEST(Parallel, CooledPackingTwoRanksMatchOneRank)
   }
 }
 
+// a polydisperse packing (diameters 1.8-2.2 by atom ID) with sinter/size: f_a and
+// tau_s of each contact from its own R_eff, on ranks that own either atom
+Result run_sized(MPI_Comm comm, const std::string &newton, const std::string &procs)
+{
+  auto *lmp = open_lammps(comm);
+  const auto p = packing(newton, procs, 6, 3, "20 1", true);
+  cmds(lmp, p.system);
+  const std::string law = "sinter/size 100 5 1000 50 0.3 1 1 20 1 1.0 damping velocity "
+                          "tangential linear_history 40 0.5 0.5";
+  cmds(lmp,
+       {"variable d atom 1.8+0.04*((id*7)%11)", "set group all diameter v_d",
+        "set group all density 0.2387", "pair_coeff * * " + law});
+  for (const auto &c : p.dynamics)
+    cmd(lmp,
+        c.rfind("fix wall ", 0) == 0
+            ? "fix wall all wall/gran granular " + law + " zplane -0.95 " + num(1.95 * 3 + 0.9)
+            : c);
+  cmd(lmp, "run 1000");
+  Result r;
+  r.x = gather(lmp, "x", 3);
+  for (int k = 0; k < 5; k++) r.neck[k] = eval(lmp, "c_neck[" + std::to_string(k + 1) + "]");
+  delete lmp;
+  return r;
+}
+
+TEST(Parallel, SizeScaledPolydispersePackingTwoRanksMatchOneRank)
+{
+  const Result on2 = run_sized(MPI_COMM_WORLD, "on", "2 1 1");
+  const Result off2 = run_sized(MPI_COMM_WORLD, "off", "1 2 1");
+  MPI_Comm self;
+  MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
+  const Result on1 = run_sized(self, "on", "1 1 1");
+  MPI_Comm_free(&self);
+  EXPECT_GT(on1.neck[2], 100.0);
+  EXPECT_GT(on1.neck[3], 0.05);
+  const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
+  for (const Result *r : {&on2, &off2}) {
+    const double d = max_distance(r->x, on1.x, periodic);
+    report(std::string("sinter/size, polydisperse, ") + (r == &on2 ? "newton on" : "newton off") +
+               ": 2 ranks vs 1 rank, max position difference",
+           d);
+    EXPECT_LT(d, 1e-10);
+    EXPECT_EQ(r->neck[2], on1.neck[2]);
+    for (int k : {0, 1, 3, 4}) EXPECT_NEAR(r->neck[k], on1.neck[k], 1e-10 * on1.neck[k]) << k;
+  }
+}
+
 // two spheres in a periodic box of length 3.9 touch twice (directly and
 // through the boundary); one sphere in a box of 1.95 touches its own image:
 // each contact is counted once, on any number of ranks, newton on or off

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,8 +30,8 @@ const double R_REF = 1.0;
 // sinter words (name "sinter", "sinter/size", ...) with fa, tau_s and an optional tail
 std::string law(const std::string &name, double fa, double tau, const std::string &tail = "")
 {
-  return name + " " + num(K1) + " " + num(ETA) + " " + num(KCRIT) + " " + num(KC) + " " +
-      num(PHI) + " 1 " + num(fa) + " " + num(tau) + " 1" + tail +
+  return name + " " + num(K1) + " " + num(ETA) + " " + num(KCRIT) + " " + num(KC) + " " + num(PHI) +
+      " 1 " + num(fa) + " " + num(tau) + " 1" + tail +
       " damping velocity tangential linear_nohistory 0 0";
 }
 
@@ -46,21 +47,22 @@ struct Run {
 
 // spheres of radii r1, r2 touching at the overlap fa_c / k1 of their contact, at
 // rest, with the pair law `words`; samples of time, delta_p, overlap and positions
-std::vector<Run> pair_run(double r1, double r2, const std::string &words, double fa_c,
-                          double t_end, int nsamples, const std::string &extra = "")
+std::vector<Run> pair_run(double r1, double r2, const std::string &words, double fa_c, double t_end,
+                          int nsamples, const std::string &extra = "")
 {
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
   const double d0 = r1 + r2 - fa_c / K1;
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(d0) + " 0 0",
-             "set atom 1 diameter " + num(2 * r1), "set atom 2 diameter " + num(2 * r2),
-             "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(d0) + " 0 0",
+        "set atom 1 diameter " + num(2 * r1), "set atom 2 diameter " + num(2 * r2),
+        "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular"});
   if (!extra.empty()) cmds(lmp, {TEMPERATURE_PROPERTY, "set group all temperature " + extra});
-  cmds(lmp, {"pair_coeff * * " + words + (extra.empty() ? "" : " heat none"), "neighbor 0.5 bin",
-             "fix 1 all nve/sphere", "timestep 0.005", "compute pl all pair/local p13 p14",
-             "compute pr all reduce max c_pl[1] c_pl[2] inputs local",
-             "thermo_style custom step c_pr[1]",
-             "thermo 1000000000"});
+  cmds(lmp,
+       {"pair_coeff * * " + words + (extra.empty() ? "" : " heat none"), "neighbor 0.5 bin",
+        "fix 1 all nve/sphere", "timestep 0.005", "compute pl all pair/local p13 p14",
+        "compute pr all reduce max c_pl[1] c_pl[2] inputs local",
+        "thermo_style custom step c_pr[1]", "thermo 1000000000"});
   if (!extra.empty()) cmd(lmp, "fix heat all heat/flow constant 1");
   std::vector<Run> out;
   const long chunk = std::lround(t_end / 0.005) / nsamples;
@@ -104,8 +106,9 @@ TEST(SizeScaling, EqualsSinterWithTheContactsCoefficients)
   for (bool wlf : {false, true}) {
     const std::string tail = wlf ? " 400 4 60" : "";
     const std::string temp = wlf ? "410" : "";
-    const auto a = pair_run(r1, r2, law(wlf ? "sinter/wlf/size" : "sinter/size", FA, tau, tail + " 0.7"),
-                            FA * s, 300.0, 3, temp);
+    const auto a =
+        pair_run(r1, r2, law(wlf ? "sinter/wlf/size" : "sinter/size", FA, tau, tail + " 0.7"),
+                 FA * s, 300.0, 3, temp);
     const auto b = pair_run(r1, r2, law(wlf ? "sinter/wlf" : "sinter", FA * s, tau * s, tail),
                             FA * s, 300.0, 3, temp);
     double dmax = 0.0;
@@ -128,14 +131,15 @@ TEST(SizeScaling, WallContactUsesTheSphereRadius)
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-4 4 -4 4 -4 4"));
   const double z0 = r - 0.5 * fa_c / K1;    // wall overlap half the pair's
-  cmds(lmp, {"create_atoms 1 single 0 0 " + num(-3 + z0), "set atom 1 diameter " + num(2 * r),
-             "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular",
-             "pair_coeff * * " + law("sinter/size", FA, tau_ref, " " + num(R_REF)),
-             "fix w all wall/gran granular sinter/size " + num(K1) + " " + num(2 * ETA) + " " +
-                 num(KCRIT) + " " + num(KC) + " " + num(PHI) + " 1 " + num(FA) + " " +
-                 num(tau_ref) + " 1 " + num(R_REF) +
-                 " damping velocity tangential linear_nohistory 0 0 zplane -3 NULL contacts",
-             "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep 0.005", "thermo 1000000000"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 " + num(-3 + z0), "set atom 1 diameter " + num(2 * r),
+        "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular",
+        "pair_coeff * * " + law("sinter/size", FA, tau_ref, " " + num(R_REF)),
+        "fix w all wall/gran granular sinter/size " + num(K1) + " " + num(2 * ETA) + " " +
+            num(KCRIT) + " " + num(KC) + " " + num(PHI) + " 1 " + num(FA) + " " + num(tau_ref) +
+            " 1 " + num(R_REF) +
+            " damping velocity tangential linear_nohistory 0 0 zplane -3 NULL contacts",
+        "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep 0.005", "thermo 1000000000"});
   double worst = 0.0;
   for (int k = 1; k <= 5; k++) {
     cmd(lmp, "run " + std::to_string(std::lround(0.02 * tau_c / 0.005)) + " post no");
@@ -161,14 +165,16 @@ TEST(SizeScaling, GlassSwitchKeepsTheForceOfTheScaledContact)
   auto switched = [&](const std::string &glass) {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
-    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.4 0 0",
-               "set atom 1 diameter " + num(2 * r1), "set atom 2 diameter " + num(2 * r2),
-               "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular",
-               "pair_coeff * * " + law("sinter/size", FA, 100.0, " " + num(R_REF)),
-               "neighbor 1.0 bin", "timestep 1e-4", "thermo 1", "run 1000 post no"});
+    cmds(lmp,
+         {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.4 0 0",
+          "set atom 1 diameter " + num(2 * r1), "set atom 2 diameter " + num(2 * r2),
+          "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular",
+          "pair_coeff * * " + law("sinter/size", FA, 100.0, " " + num(R_REF)), "neighbor 1.0 bin",
+          "timestep 1e-4", "thermo 1", "run 1000 post no"});
     const double fs = -gather(lmp, "f", 3)[0];
-    cmds(lmp, {"pair_coeff * * " + glass + " damping viscoelastic tangential linear_nohistory 0 0",
-               "run 1 post no"});
+    cmds(lmp,
+         {"pair_coeff * * " + glass + " damping viscoelastic tangential linear_nohistory 0 0",
+          "run 1 post no"});
     const double fg = -gather(lmp, "f", 3)[0];
     delete lmp;
     return std::make_pair(fs, fg);
@@ -183,6 +189,60 @@ TEST(SizeScaling, GlassSwitchKeepsTheForceOfTheScaledContact)
   const auto plain = switched("sinter/glass " + glass);
   EXPECT_NEAR(plain.first, scaled.first, 1e-14 * std::fabs(scaled.first));
   EXPECT_NEAR(plain.second - plain.first, -FA * (1.0 - rp / R_REF), 1e-9);
+}
+
+// a polydisperse packing: a run continued from a restart file = the run split in two
+TEST(SizeScaling, RestartedPolydispersePackingContinuesTheRun)
+{
+  const std::string law = "sinter/size 100 5 1000 50 0.3 1 1 20 1 1.0 damping velocity "
+                          "tangential linear_history 40 0.5 0.5";
+  auto build = [&](LAMMPS_NS::LAMMPS *lmp) {
+    const auto p = packing("on", "1 1 1", 4, 2, "20 1", true);
+    cmds(lmp, p.system);
+    cmds(lmp,
+         {"variable d atom 1.8+0.04*((id*7)%11)", "set group all diameter v_d",
+          "set group all density 0.2387", "pair_coeff * * " + law});
+    return p;
+  };
+  // the packing's dynamics with the base wall of this law (defined once: a restarted
+  // run hands the wall fix its contact history when it is defined)
+  auto dynamics = [&](LAMMPS_NS::LAMMPS *lmp, const Packing &p) {
+    for (const auto &c : p.dynamics)
+      cmd(lmp,
+          c.rfind("fix wall ", 0) == 0
+              ? "fix wall all wall/gran granular " + law + " zplane -0.95 " + num(1.95 * 2 + 0.9)
+              : c);
+  };
+  auto *lmp = open_lammps();
+  auto p = build(lmp);
+  dynamics(lmp, p);
+  cmd(lmp, "run 800");
+  const auto one = gather(lmp, "x", 3);
+  delete lmp;
+
+  lmp = open_lammps();
+  p = build(lmp);
+  dynamics(lmp, p);
+  cmds(lmp, {"run 400", "write_restart size_restart.restart", "run 400"});
+  const auto split = gather(lmp, "x", 3);
+  delete lmp;
+  lmp = open_lammps();
+  cmd(lmp, "read_restart size_restart.restart");
+  dynamics(lmp, p);
+  cmd(lmp, "run 400");
+  const auto restarted = gather(lmp, "x", 3);
+  delete lmp;
+  std::remove("size_restart.restart");
+  // restart = split run exactly; both differ from the one run by the velocity-dependent
+  // forces a run's setup recomputes (test_lammps_integration SplitRun: 1e-7 in such a
+  // damped packing, for every model)
+  const double periodic[3] = {4 * 1.95, 4 * 1.95, 0.0};
+  const double d = max_distance(split, restarted, periodic);
+  report("sinter/size: restarted run vs the split run, max position difference", d);
+  EXPECT_LT(d, 1e-12);
+  const double d1 = max_distance(one, restarted, periodic);
+  report("sinter/size: restarted run vs one run, max position difference", d1);
+  EXPECT_LT(d1, 1e-5);
 }
 
 TEST(SizeScaling, BadReferenceRadiusIsAnError)

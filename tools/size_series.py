@@ -68,9 +68,12 @@ def indentation(path, R_tip, load):
 
 
 def crossing(rs, ratio):
-    """the radius where ratio (of log r, interpolated linearly) crosses 1, or None"""
+    """the radius where ratio crosses 1, interpolated as a power law between the radii
+    (linearly in log ratio against log r), or None"""
     for i in range(len(rs) - 1):
-        a, b = ratio[i] - 1.0, ratio[i + 1] - 1.0
+        if not (0.0 < ratio[i] < math.inf and 0.0 < ratio[i + 1] < math.inf):
+            continue
+        a, b = math.log(ratio[i]), math.log(ratio[i + 1])
         if a == 0.0:
             return rs[i]
         if a * b < 0.0:

@@ -9,6 +9,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import frenkel  # noqa: E402
+import make_potentials as mp  # noqa: E402
+import size_series  # noqa: E402
 import indentation  # noqa: E402
 import reduced_modulus  # noqa: E402
 import wlf  # noqa: E402
@@ -215,6 +217,136 @@ class WLFTest(unittest.TestCase):
         os.remove(f.name)
         np.testing.assert_array_equal(run["t_s"], [0, 2, 4])
         np.testing.assert_allclose(run["thickness_change_pct"], [0, -5, -10])
+
+
+class MakePotentialsTest(unittest.TestCase):
+    """tools/make_potentials.py: parameter sets from material data"""
+
+    REPO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "potentials")
+
+    def generate(self, *args):
+        import contextlib
+        import io
+        buf = io.StringIO()
+        with contextlib.redirect_stdout(buf):
+            self.assertEqual(mp.main(list(args)), 0)
+        return buf.getvalue()
+
+    def test_repository_files_are_its_output(self):
+        # the paper's calibration at 1.5 um and 110 C: the two files of potentials/
+        for part, name in (("sinter", "ps_110C_r1.5um.lmp"), ("glass", "ps_glass_25C_r1.5um.lmp")):
+            text = self.generate("--radius", "1.5um", "--temperature", "383.15", "--stiffness",
+                                 "paper", "--part", part)
+            with open(os.path.join(self.REPO, name)) as f:
+                self.assertEqual(text, f.read(), name)
+
+    def test_reproduces_the_papers_calibration(self):
+        m = mp.Material()
+        p = mp.parameters(m, 1.5e-6, 383.15, stiffness="paper")
+        self.assertAlmostEqual(p["tau1"], 666.0, places=9)
+        self.assertAlmostEqual(p["tau3"], 396000.0, places=6)
+        self.assertAlmostEqual(p["fa"] / (3 * math.pi * 0.031 * 0.75e-6), 1.0, places=12)
+        self.assertEqual((p["k1"], p["kcrit"], p["kc"]), (100.0, 400.0, 50.0))
+        self.assertAlmostEqual(p["eta"], 0.1, places=12)
+        # the collision time of the mass scaling: pi sqrt(m_eff / k1), m_eff = m / 2
+        mass = p["rho"] * 4 / 3 * math.pi * 1.5e-6 ** 3
+        self.assertAlmostEqual(math.pi * math.sqrt(0.5 * mass / p["k1"]), 5e-3, places=15)
+        # WLF referred to 110 C: Ferry's constants at T_g, as the heating example's
+        self.assertAlmostEqual(p["C2"], 60.0, places=12)
+        self.assertAlmostEqual(p["C1"], 13.7 * 50 / 60, places=12)
+        # Johnson's cavity pressure for E/Y = 30, tan(beta) = 0.3: 1.40 Y
+        self.assertAlmostEqual(p["p_y"] / 1.3991e8, 1.0, places=4)
+
+    def test_scaling_laws(self):
+        m = mp.Material()
+        a = mp.parameters(m, 0.5e-6, 378.15)
+        b = mp.parameters(m, 2.0e-6, 378.15)
+        # f_a ~ R_eff, tau_s ~ r (Frenkel, eta r / gamma), at one temperature
+        self.assertAlmostEqual(b["fa"] / a["fa"], 4.0, places=12)
+        self.assertAlmostEqual(b["tau1"] / a["tau1"], 4.0, places=12)
+        self.assertAlmostEqual(b["tau3"] / a["tau3"], 4.0, places=12)
+        # the modulus does not depend on r; the JKR neck a/r ~ r^(-1/3)
+        self.assertEqual(a["E"], b["E"])
+        self.assertAlmostEqual((b["a_jkr"] / 2e-6) / (a["a_jkr"] / 0.5e-6), 4 ** (-1 / 3), places=12)
+        # JKR: a^3 E* / R_eff^2 = 9 pi gamma; k1 delta_sf = f_a; the lens of delta_sf is a
+        for p in (a, b):
+            reff = 0.5 * p["r"]
+            self.assertAlmostEqual(p["a_jkr"] ** 3 * p["Estar"] / reff ** 2 / (9 * math.pi * m.gamma),
+                                   1.0, places=12)
+            self.assertAlmostEqual(p["k1"] * p["delta_sf"] / p["fa"], 1.0, places=12)
+            d = 2 * p["r"] - p["delta_sf"]
+            lens = math.sqrt(p["r"] ** 2 - (0.5 * d) ** 2)
+            self.assertAlmostEqual(lens / p["a_jkr"], 1.0, places=9)
+
+    def test_temperature_shift_is_that_of_sinter_wlf(self):
+        # a set made at T1, shifted to T2 with its own T_ref C1 C2 (as sinter/wlf does),
+        # gives the tau_1 of the set made at T2
+        m = mp.Material()
+        for T1, T2 in ((383.15, 363.15), (373.15, 388.15), (368.15, 378.15)):
+            p1, p2 = mp.parameters(m, 1e-6, T1), mp.parameters(m, 1e-6, T2)
+            shifted = p1["tau1"] / wlf.inverse_shift(T2, T1, p1["C1"], p1["C2"])
+            self.assertAlmostEqual(shifted / p2["tau1"], 1.0, places=10)
+
+    def test_modulus_from_glass_to_rubber(self):
+        m = mp.Material()
+        E = [mp.modulus(m, T, 60.0)[0] for T in (330.0, 363.15, 373.15, 378.15, 383.15, 400.0)]
+        self.assertTrue(all(x > y for x, y in zip(E, E[1:])))
+        self.assertAlmostEqual(E[0] / m.E_glass, 1.0, places=6)
+        self.assertAlmostEqual(E[-1] / (3 * m.G_plateau), 1.0, places=6)
+        # at T_g the alpha relaxation time is tau_alpha_g: E - E_r falls by 1/e there
+        Eg = mp.modulus(m, m.T_g, m.tau_alpha_g)[0]
+        self.assertAlmostEqual((Eg - 3 * m.G_plateau) / (m.E_glass - 3 * m.G_plateau), math.exp(-1),
+                               places=12)
+        # surface forces cannot deform a contact beyond the fully sintered one
+        p = mp.parameters(m, 0.25e-6, 383.15)
+        self.assertEqual(p["delta_sf"], p["delta_cap"])
+
+    def test_mazur_critical_radius(self):
+        m = mp.Material()
+        # at r_crit the JKR neck is that of the densified packing, (a/r)_c
+        Es = 1.236e6
+        rc = mp.critical_radius(m, Es, 0.58)
+        self.assertAlmostEqual(mp.jkr_radius(m, Es, 0.5 * rc) / rc, mp.neck_fraction(0.58), places=12)
+        # the paper's 1.055 um at phi_0 = 0.58 and gamma = 0.031 N/m: E* = 1.236 MPa
+        self.assertAlmostEqual(rc / 1.055e-6, 1.0, delta=1e-3)
+        # the densified packing: centre distance 2 r phi_0^(1/3) gives solid fraction 1
+        ac = mp.neck_fraction(0.58)
+        self.assertAlmostEqual(0.58 / (math.sqrt(1 - ac * ac)) ** 3, 1.0, places=12)
+
+    def test_command_line(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "ps.lmp")
+            mp.main(["--radius", "0.25um", "--temperature", "378.15", "--out", path])
+            values = wlf.potentials(path)
+        self.assertAlmostEqual(values["ps_r"], 0.25e-6, places=18)
+        for name in ("ps_k1", "ps_fa", "ps_tau1", "ps_kcrit", "ps_kc", "ps_kt", "ps_eta", "ps_tc",
+                     "ps_rmin", "ps_rmax", "ps_Tref", "ps_C1", "ps_C2", "psg_E", "psg_py"):
+            self.assertIn(name, values)
+            self.assertGreater(values[name], 0.0)
+        # Celsius instead of kelvin, a bad radius: errors that say so
+        import contextlib
+        import io
+        for args, word in ((["--radius", "1um", "--temperature", "110"], "kelvin"),
+                           (["--radius", "-1", "--temperature", "383"], "radius")):
+            err = io.StringIO()
+            with contextlib.redirect_stderr(err), self.assertRaises(SystemExit):
+                mp.main(args)
+            self.assertIn(word, err.getvalue())
+
+
+class SizeSeriesTest(unittest.TestCase):
+    def test_geometric_similarity(self):
+        a, b = size_series.geometry(1.5e-6, 2178), size_series.geometry(0.5e-6, 2178)
+        self.assertAlmostEqual(a["L"], 60e-6, places=15)        # the paper's layer
+        self.assertAlmostEqual(a["R_tip"], 63.5e-6, places=15)
+        self.assertAlmostEqual(b["L"] / a["L"], 1 / 3, places=12)
+        self.assertAlmostEqual(b["load"] / a["load"], 1 / 9, places=12)
+        self.assertAlmostEqual(b["rate"] / b["load"], a["rate"] / a["load"], places=12)
+
+    def test_crossing(self):
+        self.assertAlmostEqual(size_series.crossing([1.0, 4.0], [2.0, 0.5]), 2.0, places=12)
+        self.assertIsNone(size_series.crossing([1.0, 2.0], [2.0, 3.0]))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# ctest example_size: the size series shortened: r = 0.25 and 1.5 um, T_hold = 100
+# and 110 C, 300 particles, 20 s hold, one indentation site, two cases at a time;
+# the checks of check_size.py; a second call reuses every state (no LAMMPS run);
+# bad settings end in an ERROR.
+# usage: test.sh LMP OUTDIR
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+lmp=$1 out=$2
+rm -rf "$out"
+mkdir -p "$out"
+short=(--lmp "$lmp" --out "$out/series" --radii "0.25 1.5" --temps "100 110" --natoms 300
+  --sites 1 --hold 20 --jobs 2)
+bash "$here/run.sh" "${short[@]}" | tee "$out/first.txt"
+/usr/bin/python3 "$here/check_size.py" "$out/series" --hold 20
+
+# everything exists: the second call only summarises
+bash "$here/run.sh" "${short[@]}" > "$out/second.txt"
+if grep -q "start:" "$out/second.txt"; then
+  echo "FAIL: the second call ran cases again"; cat "$out/second.txt"; exit 1
+fi
+echo "ok: the second call reused every state"
+
+# bad settings
+while IFS='|' read -r bad message; do
+  if bash "$here/run.sh" --lmp "$lmp" --out "$out/bad" $bad > "$out/bad.log" 2>&1; then
+    echo "FAIL $bad: run.sh did not stop"; exit 1
+  fi
+  grep -q "$message" "$out/bad.log" || { echo "FAIL $bad: no '$message'"; cat "$out/bad.log"; exit 1; }
+  echo "ok: $bad -> $message"
+done <<'CASES'
+--sites 4|ERROR: run.sh: --sites must be 1, 2 or 3
+--bogus 1|ERROR: run.sh: unknown option --bogus
+--temps 40|must be above T_g - C2_g
+--radii -1|radius -1um: must be > 0
+CASES
+echo "example_size: all checks passed"
