@@ -74,6 +74,16 @@ add_test(NAME example_heating
   COMMAND bash ${PROJECT_SOURCE_DIR}/examples/heating/test.sh $<TARGET_FILE:lmp>
     ${CMAKE_CURRENT_BINARY_DIR}/example_heating)
 
+# shortened size series (examples/size/test.sh: r = 0.25 and 1.5 um, 100 and 110 C,
+# 300 particles, 20 s hold, one site, two cases at a time): the parameter sets follow
+# the generator's laws, the protocol, surface-force and viscous parts, necks larger
+# above T_g and for smaller particles, E_red at 110 C; a second call reuses every
+# state; bad settings end in an ERROR
+add_test(NAME example_size
+  COMMAND bash ${PROJECT_SOURCE_DIR}/examples/size/test.sh $<TARGET_FILE:lmp>
+    ${CMAKE_CURRENT_BINARY_DIR}/example_size)
+set_tests_properties(example_size PROPERTIES PROCESSORS 2)
+
 # the benchmark driver runs through (a quarter of the steps, one repetition) and
 # every figure it writes is positive and finite; speeds are not asserted here
 # (bench/README.md has the measured figures)

@@ -139,60 +139,77 @@ def cmd_summary(a):
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "figure3.png"), dpi=130)
 
-    if 110.0 in temps:
-        split(a, radii)
+    split_temps = [T for T in (105.0, 110.0) if T in temps]
+    if split_temps:
+        split(a, radii, split_temps)
     return 0
 
 
-def split(a, radii):
-    """surface-force and viscous parts of the neck after 60 s at 110 C, in neck area
+def split(a, radii, temps):
+    """surface-force and viscous parts of the neck after the hold, in neck area
     (x / r_p)^2: the run without viscous sintering gives the surface-force part"""
     import matplotlib.pyplot as plt
 
     m = make_potentials.Material()
     out = []
-    for r in radii:
-        d = os.path.join(a.out, f"r{r:g}")
-        full = last_row(os.path.join(d, "T110.csv"))
-        sf = last_row(os.path.join(d, "T110_nosinter.csv"))
-        S = sf["x_over_rp"] ** 2
-        V = full["x_over_rp"] ** 2 - S
-        p = make_potentials.parameters(m, r * 1e-6, 383.15, t_hold=60.0)
-        out.append(dict(r_um=r, x_surface=sf["x_over_rp"], x_total=full["x_over_rp"],
-                        dp_surface=sf["deltap_over_rp"], dp_total=full["deltap_over_rp"],
-                        surface_area=S, viscous_area=V, ratio=S / V if V > 0 else float("inf"),
-                        jkr_a_over_r=p["a_jkr"] / p["r"]))
-    rcrit = make_potentials.critical_radius(m, make_potentials.parameters(m, 1.5e-6, 383.15)["Estar"])
-    rx = crossing([w["r_um"] for w in out], [w["ratio"] for w in out])
+    for T in temps:
+        for r in radii:
+            d = os.path.join(a.out, f"r{r:g}")
+            full = last_row(os.path.join(d, f"T{T:g}.csv"))
+            sf = last_row(os.path.join(d, f"T{T:g}_nosinter.csv"))
+            S = sf["x_over_rp"] ** 2
+            V = full["x_over_rp"] ** 2 - S
+            p = make_potentials.parameters(m, r * 1e-6, T + make_potentials.KELVIN, t_hold=a.hold)
+            out.append(dict(T_C=T, r_um=r, x_surface=sf["x_over_rp"], x_total=full["x_over_rp"],
+                            dp_surface=sf["deltap_over_rp"], dp_total=full["deltap_over_rp"],
+                            surface_area=S, viscous_area=V,
+                            ratio=S / V if V > 0 else float("inf"),
+                            jkr_a_over_r=p["a_jkr"] / p["r"], delta_sf_over_r=p["delta_sf"] / p["r"],
+                            free_pair_viscous=a.hold / p["tau1"]))
+    cross = {T: crossing([w["r_um"] for w in out if w["T_C"] == T],
+                         [w["ratio"] for w in out if w["T_C"] == T]) for T in temps}
+    Es = make_potentials.parameters(m, 1.5e-6, 383.15, t_hold=a.hold)["Estar"]
+    rcrit = make_potentials.critical_radius(m, Es)
     cols = list(out[0])
     with open(os.path.join(a.out, "split.csv"), "w") as f:
-        f.write("# after 60 s at 110 C (heating from 100 C at 15 C/min, quench): neck x/r_p and "
+        f.write("# after the hold (heating from T_hold - 10 C at 15 C/min, quench): neck x/r_p and "
                 "delta_p/r_p with surface forces only (tau_s = 1e30 s) and with viscous sintering; "
-                "areas in (x/r_p)^2; ratio = surface / viscous\n")
-        f.write(f"# surface = viscous at r = {rx if rx else float('nan'):.4g} um; Mazur's r_crit "
-                f"at E(110 C, 60 s) = {rcrit * 1e6:.4g} um, the paper's 1.055 um\n")
+                "areas in (x/r_p)^2; ratio = surface / viscous; jkr_a_over_r, delta_sf_over_r: the "
+                "free pair's surface-force neck and overlap (generator); free_pair_viscous: "
+                "t_hold / tau_1\n")
+        for T in temps:
+            rx = cross[T]
+            f.write(f"# {T:g} C: surface = viscous at r = {rx if rx else float('nan'):.4g} um\n")
+        f.write(f"# Mazur's r_crit at E(110 C, {a.hold:g} s) = {rcrit * 1e6:.4g} um; the paper's "
+                "1.055 um\n")
         f.write(",".join(cols) + "\n")
         for w in out:
             f.write(",".join(f"{w[c]:.6g}" for c in cols) + "\n")
-    print(f"{'r (um)':>7} {'x/r_p surface':>14} {'x/r_p total':>12} {'surface':>8} {'viscous':>8} "
-          f"{'ratio':>6}")
+    print(f"{'T (C)':>6} {'r (um)':>7} {'x/r_p surface':>14} {'x/r_p total':>12} {'surface':>8} "
+          f"{'viscous':>8} {'ratio':>6}")
     for w in out:
-        print(f"{w['r_um']:7g} {w['x_surface']:14.4f} {w['x_total']:12.4f} {w['surface_area']:8.4f} "
-              f"{w['viscous_area']:8.4f} {w['ratio']:6.2f}")
-    print("surface-force part = viscous part at r = "
-          + (f"{rx:.3g} um" if rx else "none in the range")
-          + f"; Mazur's criterion at E(110 C, 60 s): {rcrit * 1e6:.3g} um; the paper: 1.055 um")
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    rr = [w["r_um"] for w in out]
-    ax.plot(rr, [w["surface_area"] for w in out], "o-", label="surface forces (no viscous sintering)")
-    ax.plot(rr, [w["viscous_area"] for w in out], "s-", label="added by viscous sintering")
-    ax.axvline(1.055, color="0.5", linestyle="--", label="paper: $r_{crit}$ = 1.055 µm")
-    if rx:
-        ax.axvline(rx, color="k", linestyle=":", label=f"equal parts: {rx:.3g} µm")
-    ax.set_xscale("log")
-    ax.set_xlabel("particle radius r (µm)")
-    ax.set_ylabel("neck area $(x / r_p)^2$ after 60 s at 110 °C")
-    ax.legend(fontsize=8)
+        print(f"{w['T_C']:6g} {w['r_um']:7g} {w['x_surface']:14.4f} {w['x_total']:12.4f} "
+              f"{w['surface_area']:8.4f} {w['viscous_area']:8.4f} {w['ratio']:6.2f}")
+    for T in temps:
+        rx = cross[T]
+        print(f"{T:g} C: surface-force part = viscous part at r = "
+              + (f"{rx:.3g} um" if rx else "none in the range"))
+    print(f"Mazur's criterion at E(110 C, {a.hold:g} s): {rcrit * 1e6:.3g} um; the paper: 1.055 um")
+    fig, axes = plt.subplots(1, len(temps), figsize=(5.5 * len(temps), 4.5), squeeze=False)
+    for ax, T in zip(axes[0], temps):
+        sel = [w for w in out if w["T_C"] == T]
+        rr = [w["r_um"] for w in sel]
+        ax.plot(rr, [w["surface_area"] for w in sel], "o-", label="surface forces (no viscous sintering)")
+        ax.plot(rr, [w["viscous_area"] for w in sel], "s-", label="added by viscous sintering")
+        ax.axvline(1.055, color="0.5", linestyle="--", label="paper: $r_{crit}$ = 1.055 µm")
+        if cross[T]:
+            ax.axvline(cross[T], color="k", linestyle=":", label=f"equal parts: {cross[T]:.3g} µm")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("particle radius r (µm)")
+        ax.set_ylabel(f"neck area $(x / r_p)^2$ after {a.hold:g} s")
+        ax.set_title(f"{T:g} °C")
+        ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "split.png"), dpi=130)
 
@@ -209,6 +226,7 @@ def main(argv=None):
     s.add_argument("--temps", default="90 95 100 105 110")
     s.add_argument("--sites", type=int, default=3)
     s.add_argument("--natoms", type=int, default=1000)
+    s.add_argument("--hold", type=float, default=60.0)
     a = ap.parse_args(argv)
     return cmd_setup(a) if a.cmd == "setup" else cmd_summary(a)
 

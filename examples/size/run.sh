@@ -5,7 +5,7 @@
 # For each radius: a parameter set per temperature (tools/make_potentials.py), one
 # deposited layer; for each (r, T): heating (examples/heating/in.heating), then
 # indentation at SITES sites (examples/indentation/in.indent, load control); at
-# 110 C also the run without viscous sintering (tau_s = 1e30 s). The geometry
+# 105 and 110 C also the run without viscous sintering (tau_s = 1e30 s). The geometry
 # scales with r (tools/size_series.py setup has the rules). Every file that
 # exists is reused: a second call only redoes what is missing.
 # usage: run.sh [options]
@@ -19,7 +19,7 @@
 #   --hold S          hold time in s (default 60)
 #   --tc S            collision time in s (default 0.01; dt = tc / 25)
 # Writes OUT/size.csv (E_red per radius and temperature), OUT/figure3.png,
-# OUT/split.csv and OUT/split.png (surface-force and viscous parts at 110 C), and
+# OUT/split.csv and OUT/split.png (surface-force and viscous parts at 105 and 110 C), and
 # per case OUT/rR/TT.csv (the heating run), OUT/rR/TT_siteK_fd.txt (force-depth).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -57,6 +57,7 @@ if [ $job = 1 ]; then
   eval "$("$python" "$top/tools/size_series.py" setup --radius "$r" --natoms "$natoms")"
   dt=$("$python" -c "print($tc / 25)")
   t0=$(date +%s)
+  echo "[size] start: $* (log in $out/r$r)"
   case $what in
     deposit)
       params=$out/params/ps_90C_r${r}um.lmp
@@ -124,9 +125,11 @@ stage "$jobs_file"
 : > "$jobs_file"
 for r in $radii; do
   for T in $temps; do [ -f "$out/r$r/T${T}_quenched.restart" ] || echo "heat $r $T" >> "$jobs_file"; done
-  case " $temps " in *" 110 "*)
-    [ -f "$out/r$r/T110_nosinter_quenched.restart" ] || echo "heat $r 110 nosinter" >> "$jobs_file" ;;
-  esac
+  for T in $temps; do
+    case $T in 105|110)
+      [ -f "$out/r$r/T${T}_nosinter_quenched.restart" ] || echo "heat $r $T nosinter" >> "$jobs_file" ;;
+    esac
+  done
 done
 stage "$jobs_file"
 : > "$jobs_file"
@@ -136,5 +139,5 @@ done; done; done
 stage "$jobs_file"
 
 "$python" "$top/tools/size_series.py" summary --out "$out" --radii "$radii" --temps "$temps" \
-  --sites "$sites" --natoms "$natoms"
+  --sites "$sites" --natoms "$natoms" --hold "$hold"
 echo "[size] done in $(( $(date +%s) - start )) s: $out/size.csv, $out/figure3.png, $out/split.csv"
