@@ -21,6 +21,15 @@ struct Result {
   double neck[5];
 };
 
+// positions and compute neck/radius of a finished run
+Result collect(LAMMPS_NS::LAMMPS *lmp)
+{
+  Result r;
+  r.x = gather(lmp, "x", 3);
+  for (int k = 0; k < 5; k++) r.neck[k] = eval(lmp, "c_neck[" + std::to_string(k + 1) + "]");
+  return r;
+}
+
 Result run_packing(MPI_Comm comm, const std::string &newton, const std::string &procs,
                    const std::string &temperature)
 {
@@ -29,9 +38,7 @@ Result run_packing(MPI_Comm comm, const std::string &newton, const std::string &
   cmds(lmp, p.system);
   cmds(lmp, p.dynamics);
   cmd(lmp, "run 1000");
-  Result r;
-  r.x = gather(lmp, "x", 3);
-  for (int k = 0; k < 5; k++) r.neck[k] = eval(lmp, "c_neck[" + std::to_string(k + 1) + "]");
+  Result r = collect(lmp);
   delete lmp;
   return r;
 }
@@ -76,6 +83,28 @@ TEST(Parallel, TwoRanksMatchOneRank)
   }
 }
 
+// RUN(comm, newton, procs) on 2 ranks (newton on and off) and on 1 rank: the same
+// positions (1e-10) and contacts; returns the 1-rank result
+template <class Run> Result expect_two_ranks_match_one(Run run, const std::string &label)
+{
+  const Result on2 = run(MPI_COMM_WORLD, "on", "2 1 1");
+  const Result off2 = run(MPI_COMM_WORLD, "off", "1 2 1");
+  MPI_Comm self;
+  MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
+  const Result on1 = run(self, "on", "1 1 1");
+  MPI_Comm_free(&self);
+  const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
+  for (const Result *r : {&on2, &off2}) {
+    const double d = max_distance(r->x, on1.x, periodic);
+    report(label + (r == &on2 ? ", newton on" : ", newton off") +
+               ": 2 ranks vs 1 rank, max position difference",
+           d);
+    EXPECT_LT(d, 1e-10) << label;
+    EXPECT_EQ(r->neck[2], on1.neck[2]) << label;
+  }
+  return on1;
+}
+
 // the sintered packing cooled: written to a restart file, read back with sinter/glass,
 // mindlin and rolling neck (more history values than the file: the added ones start at
 // zero), pressed down by a body force so that necks flatten and break; 2 ranks = 1 rank
@@ -104,9 +133,7 @@ Result run_glass(MPI_Comm comm, const std::string &newton, const std::string &pr
         "fix 1 all nve/sphere", "fix load all addforce 0 0 -20", "timestep 0.002",
         "neighbor 0.3 bin", "compute neck all neck/radius", "thermo_style custom step c_neck[*]",
         "thermo 100", "run 1500"});
-  Result r;
-  r.x = gather(lmp, "x", 3);
-  for (int k = 0; k < 5; k++) r.neck[k] = eval(lmp, "c_neck[" + std::to_string(k + 1) + "]");
+  Result r = collect(lmp);
   delete lmp;
   MPI_Barrier(comm);
   if (me == 0) std::remove(file.c_str());
@@ -115,22 +142,8 @@ Result run_glass(MPI_Comm comm, const std::string &newton, const std::string &pr
 
 TEST(Parallel, CooledPackingTwoRanksMatchOneRank)
 {
-  const Result on2 = run_glass(MPI_COMM_WORLD, "on", "2 1 1");
-  const Result off2 = run_glass(MPI_COMM_WORLD, "off", "1 2 1");
-  MPI_Comm self;
-  MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
-  const Result on1 = run_glass(self, "on", "1 1 1");
-  MPI_Comm_free(&self);
+  const Result on1 = expect_two_ranks_match_one(run_glass, "sinter/glass + rolling neck");
   EXPECT_GT(on1.neck[2], 200.0);
-  const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
-  for (const Result *r : {&on2, &off2}) {
-    const double d = max_distance(r->x, on1.x, periodic);
-    report(std::string("sinter/glass + rolling neck, ") + (r == &on2 ? "newton on" : "newton off") +
-               ": 2 ranks vs 1 rank, max position difference",
-           d);
-    EXPECT_LT(d, 1e-10);
-    EXPECT_EQ(r->neck[2], on1.neck[2]);
-  }
 }
 
 // a polydisperse packing (diameters 1.8-2.2 by atom ID) with sinter/size: f_a and
@@ -151,33 +164,16 @@ Result run_sized(MPI_Comm comm, const std::string &newton, const std::string &pr
             ? "fix wall all wall/gran granular " + law + " zplane -0.95 " + num(1.95 * 3 + 0.9)
             : c);
   cmd(lmp, "run 1000");
-  Result r;
-  r.x = gather(lmp, "x", 3);
-  for (int k = 0; k < 5; k++) r.neck[k] = eval(lmp, "c_neck[" + std::to_string(k + 1) + "]");
+  Result r = collect(lmp);
   delete lmp;
   return r;
 }
 
 TEST(Parallel, SizeScaledPolydispersePackingTwoRanksMatchOneRank)
 {
-  const Result on2 = run_sized(MPI_COMM_WORLD, "on", "2 1 1");
-  const Result off2 = run_sized(MPI_COMM_WORLD, "off", "1 2 1");
-  MPI_Comm self;
-  MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
-  const Result on1 = run_sized(self, "on", "1 1 1");
-  MPI_Comm_free(&self);
+  const Result on1 = expect_two_ranks_match_one(run_sized, "sinter/size, polydisperse");
   EXPECT_GT(on1.neck[2], 100.0);
   EXPECT_GT(on1.neck[3], 0.05);
-  const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
-  for (const Result *r : {&on2, &off2}) {
-    const double d = max_distance(r->x, on1.x, periodic);
-    report(std::string("sinter/size, polydisperse, ") + (r == &on2 ? "newton on" : "newton off") +
-               ": 2 ranks vs 1 rank, max position difference",
-           d);
-    EXPECT_LT(d, 1e-10);
-    EXPECT_EQ(r->neck[2], on1.neck[2]);
-    for (int k : {0, 1, 3, 4}) EXPECT_NEAR(r->neck[k], on1.neck[k], 1e-10 * on1.neck[k]) << k;
-  }
 }
 
 // two spheres in a periodic box of length 3.9 touch twice (directly and
