@@ -158,6 +158,18 @@ def critical_radius(m, Es, phi0=0.58):
     return 9.0 * math.pi * m.gamma / (4.0 * Es * neck_fraction(phi0) ** 3)
 
 
+def full_deformation_radius(m, Es):
+    """the radius below which surface forces alone take a free pair to the model's fully
+    sintered overlap 4/3 phi r_p (the JKR overlap ~ r^(1/3) grows slower than the cap ~ r):
+    the model's counterpart of Mazur's criterion, with its limit phi instead of full density"""
+    lo, hi = 1e-9, 1e-3
+    for _ in range(200):
+        mid = math.sqrt(lo * hi)
+        sf = lens_overlap(mid, jkr_radius(m, Es, 0.5 * mid))
+        (lo, hi) = (mid, hi) if sf >= PHI * mid / (1.0 - 1.0 / KCRIT_RATIO) else (lo, mid)
+    return math.sqrt(lo * hi)
+
+
 def cavity_pressure(E, Y, tan_beta):
     """mean pressure of a fully plastic contact, Johnson's expanding-cavity model"""
     return 2.0 / 3.0 * Y * (1.0 + math.log(E * tan_beta / (3.0 * Y)))
@@ -197,6 +209,7 @@ def parameters(m, r, T, t_hold=60.0, t_c=5.0e-3, stiffness="modulus"):
     p["eta_glass"] = (2.0 * GLASS_DAMPING * math.sqrt(2.0 * p["Estar_glass"]) /
                       math.sqrt(p["kref"] * (t_c / math.pi) ** 2 * a))
     p["rcrit"] = critical_radius(m, p["Estar"])
+    p["rfull"] = full_deformation_radius(m, p["Estar"])
     return p
 
 
@@ -382,6 +395,8 @@ def report(m, p):
         f"  Mazur's critical radius at this E*: {p['rcrit'] * 1e6:.4g} um "
         f"((a/r)_c = {neck_fraction(0.58):.4f} at phi_0 = 0.58)",
         f"  r_crit = 1.055 um needs E* = {Es_crit:.4g} Pa (E = {Es_crit * 1.5:.4g} Pa at nu = 0.5)",
+        f"  surface forces alone take a free pair to the fully sintered overlap below r = "
+        f"{p['rfull'] * 1e6:.4g} um",
     ]
     return "\n".join(out)
 

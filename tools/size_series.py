@@ -124,14 +124,21 @@ def cmd_summary(a):
     for r in radii:
         sel = [w for w in rows if w["r_um"] == r]
         t = [w["T_C"] for w in sel]
-        line, = ax.plot(t, [w["E_red_MPa"] for w in sel], "o-", label=f"r = {r:g} µm")
+        line, = ax.plot(t, [w["E_red_MPa"] for w in sel], "-", label=f"r = {r:g} µm")
+        c = line.get_color()
+        for w in sel:    # filled: every site carried the load; open: only some did
+            full = w["sites_carried"] == a.sites
+            ax.errorbar(w["T_C"], w["E_red_MPa"], yerr=w["E_red_sd_MPa"] if full or
+                        w["sites_carried"] > 1 else None, fmt="o", color=c, capsize=3,
+                        markerfacecolor=c if full else "white")
         bx.plot(t, [w["x_over_rp"] for w in sel], "o-", color=line.get_color(), label=f"r = {r:g} µm")
     ax.axvline(100.0, color="0.6", linestyle=":", label="$T_g$")
     ax.set_xlabel("sintering temperature $T_{hold}$ (°C), 60 s hold")
     ax.set_ylabel("$E_{red}$ (MPa), cooled layer")
     ax.set_yscale("log")
     ax.legend(fontsize=8)
-    ax.set_title("Figure 3: reduced modulus after 60 s (missing: the layer gave way)")
+    ax.set_title(f"Figure 3: E_red after 60 s, mean and sd over the sites that carried\n"
+                 f"the load (open: not all {a.sites} did; missing: none did)", fontsize=10)
     bx.axvline(100.0, color="0.6", linestyle=":")
     bx.set_xlabel("sintering temperature $T_{hold}$ (°C)")
     bx.set_ylabel("mean neck radius $x / r_p$ after the quench")
@@ -162,6 +169,7 @@ def split(a, radii, temps):
             p = make_potentials.parameters(m, r * 1e-6, T + make_potentials.KELVIN, t_hold=a.hold)
             out.append(dict(T_C=T, r_um=r, x_surface=sf["x_over_rp"], x_total=full["x_over_rp"],
                             dp_surface=sf["deltap_over_rp"], dp_total=full["deltap_over_rp"],
+                            dp_surface_over_phi=sf["deltap_over_rp"] / make_potentials.PHI,
                             surface_area=S, viscous_area=V,
                             ratio=S / V if V > 0 else float("inf"),
                             jkr_a_over_r=p["a_jkr"] / p["r"], delta_sf_over_r=p["delta_sf"] / p["r"],
@@ -170,6 +178,7 @@ def split(a, radii, temps):
                          [w["ratio"] for w in out if w["T_C"] == T]) for T in temps}
     Es = make_potentials.parameters(m, 1.5e-6, 383.15, t_hold=a.hold)["Estar"]
     rcrit = make_potentials.critical_radius(m, Es)
+    rfull = make_potentials.full_deformation_radius(m, Es)
     cols = list(out[0])
     with open(os.path.join(a.out, "split.csv"), "w") as f:
         f.write("# after the hold (heating from T_hold - 10 C at 15 C/min, quench): neck x/r_p and "
@@ -181,20 +190,23 @@ def split(a, radii, temps):
             rx = cross[T]
             f.write(f"# {T:g} C: surface = viscous at r = {rx if rx else float('nan'):.4g} um\n")
         f.write(f"# Mazur's r_crit at E(110 C, {a.hold:g} s) = {rcrit * 1e6:.4g} um; the paper's "
-                "1.055 um\n")
+                f"1.055 um; a free pair reaches the fully sintered overlap by surface forces "
+                f"alone below {rfull * 1e6:.4g} um (110 C)\n")
         f.write(",".join(cols) + "\n")
         for w in out:
             f.write(",".join(f"{w[c]:.6g}" for c in cols) + "\n")
     print(f"{'T (C)':>6} {'r (um)':>7} {'x/r_p surface':>14} {'x/r_p total':>12} {'surface':>8} "
-          f"{'viscous':>8} {'ratio':>6}")
+          f"{'viscous':>8} {'ratio':>6} {'dp_sf/phi':>9}")
     for w in out:
         print(f"{w['T_C']:6g} {w['r_um']:7g} {w['x_surface']:14.4f} {w['x_total']:12.4f} "
-              f"{w['surface_area']:8.4f} {w['viscous_area']:8.4f} {w['ratio']:6.2f}")
+              f"{w['surface_area']:8.4f} {w['viscous_area']:8.4f} {w['ratio']:6.2f} "
+              f"{w['dp_surface_over_phi']:9.3f}")
     for T in temps:
         rx = cross[T]
         print(f"{T:g} C: surface-force part = viscous part at r = "
               + (f"{rx:.3g} um" if rx else "none in the range"))
-    print(f"Mazur's criterion at E(110 C, {a.hold:g} s): {rcrit * 1e6:.3g} um; the paper: 1.055 um")
+    print(f"Mazur's criterion at E(110 C, {a.hold:g} s): {rcrit * 1e6:.3g} um; the paper: 1.055 um; "
+          f"surface forces alone fully sinter a free pair below {rfull * 1e6:.3g} um")
     fig, axes = plt.subplots(1, len(temps), figsize=(5.5 * len(temps), 4.5), squeeze=False)
     for ax, T in zip(axes[0], temps):
         sel = [w for w in out if w["T_C"] == T]
@@ -206,6 +218,8 @@ def split(a, radii, temps):
             ax.axvline(cross[T], color="k", linestyle=":", label=f"equal parts: {cross[T]:.3g} µm")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.set_xticks(rr, [f"{x:g}" for x in rr])
+        ax.minorticks_off()
         ax.set_xlabel("particle radius r (µm)")
         ax.set_ylabel(f"neck area $(x / r_p)^2$ after {a.hold:g} s")
         ax.set_title(f"{T:g} °C")

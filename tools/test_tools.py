@@ -309,6 +309,11 @@ class MakePotentialsTest(unittest.TestCase):
         self.assertAlmostEqual(mp.jkr_radius(m, Es, 0.5 * rc) / rc, mp.neck_fraction(0.58), places=12)
         # the paper's 1.055 um at phi_0 = 0.58 and gamma = 0.031 N/m: E* = 1.236 MPa
         self.assertAlmostEqual(rc / 1.055e-6, 1.0, delta=1e-3)
+        # the model's counterpart: below rfull the JKR overlap reaches the cap 4/3 phi r_p
+        p = mp.parameters(m, 1.5e-6, 383.15)
+        for f, capped in ((0.99, True), (1.01, False)):
+            q = mp.parameters(m, f * p["rfull"], 383.15)
+            self.assertEqual(q["delta_sf"] == q["delta_cap"], capped)
         # the densified packing: centre distance 2 r phi_0^(1/3) gives solid fraction 1
         ac = mp.neck_fraction(0.58)
         self.assertAlmostEqual(0.58 / (math.sqrt(1 - ac * ac)) ** 3, 1.0, places=12)

@@ -105,7 +105,7 @@ for r in $radii; do
   mkdir -p "$out/r$r"
   for T in $temps 90; do
     f=$out/params/ps_${T}C_r${r}um.lmp
-    [ -f "$f" ] || "$python" "$top/tools/make_potentials.py" --radius "${r}um" --tc "$tc" \
+    [ -f "$f" ] || "$python" "$top/tools/make_potentials.py" --radius="${r}um" --tc "$tc" \
       --t-hold "$hold" --temperature "$("$python" -c "print($T + 273.15)")" --out "$f"
   done
 done
