@@ -102,3 +102,13 @@ add_test(NAME progress_live
     --out ${CMAKE_CURRENT_BINARY_DIR}/progress_live --np 2 --natoms 300 --L 22e-6 --t-end 12
     -- -var thermo_every 1 -var dump_every 12)
 set_tests_properties(progress_live PROPERTIES PROCESSORS 2)
+# the size series' progress lines (one as each case starts and ends) reach a pipe, a
+# file and a terminal while it runs: a tiny series (100 particles, 2 s hold)
+add_test(NAME progress_size
+  COMMAND ${SINTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_progress.py
+    ${CMAKE_CURRENT_BINARY_DIR}/progress_size --lines "^\\[size\\]"
+    --clean ${CMAKE_CURRENT_BINARY_DIR}/progress_size/series --
+    bash ${PROJECT_SOURCE_DIR}/examples/size/run.sh --lmp $<TARGET_FILE:lmp>
+    --out ${CMAKE_CURRENT_BINARY_DIR}/progress_size/series --radii 0.25 --temps 110
+    --natoms 100 --sites 1 --hold 2 --jobs 2)
+set_tests_properties(progress_size PROPERTIES PROCESSORS 2)

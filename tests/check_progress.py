@@ -2,7 +2,10 @@
 """ctest progress_live: the thermo lines of a run.sh reach the user while LAMMPS
 runs, not all at its end, whether the output goes to a pipe, a file or a terminal.
 
-usage: check_progress.py OUTDIR -- COMMAND...
+usage: check_progress.py OUTDIR [--lines REGEX] [--clean DIR] -- COMMAND...
+
+--lines: the progress lines to time (default: LAMMPS thermo data lines);
+--clean: a folder removed before each start (a command that reuses its outputs).
 
 The command (a shortened layer run) is started three times: stdout into a pipe
 read line by line, into a file that is polled, and into a pseudo-terminal. Each
@@ -14,6 +17,7 @@ and more than 20 % of the run's duration before the command ended.
 import os
 import pty
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -75,11 +79,24 @@ def run_pty(cmd):
 
 
 def main():
+    global THERMO
     out = sys.argv[1]
+    opts = sys.argv[2:sys.argv.index("--")]
     cmd = sys.argv[sys.argv.index("--") + 1:]
+    clean = None
+    while opts:
+        key, value, opts = opts[0], opts[1], opts[2:]
+        if key == "--lines":
+            THERMO = re.compile(value.encode())
+        elif key == "--clean":
+            clean = value
+        else:
+            sys.exit(f"check_progress.py: unknown option {key}")
     os.makedirs(out, exist_ok=True)
     failed = []
     for how in ("pipe", "file", "terminal"):
+        if clean:
+            shutil.rmtree(clean, ignore_errors=True)
         start = time.monotonic()
         if how == "pipe":
             stamps, rc = run_pipe(cmd)

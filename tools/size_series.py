@@ -127,6 +127,8 @@ def cmd_summary(a):
         line, = ax.plot(t, [w["E_red_MPa"] for w in sel], "-", label=f"r = {r:g} µm")
         c = line.get_color()
         for w in sel:    # filled: every site carried the load; open: only some did
+            if not math.isfinite(w["E_red_MPa"]):
+                continue
             full = w["sites_carried"] == a.sites
             ax.errorbar(w["T_C"], w["E_red_MPa"], yerr=w["E_red_sd_MPa"] if full or
                         w["sites_carried"] > 1 else None, fmt="o", color=c, capsize=3,
