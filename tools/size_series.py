@@ -132,8 +132,9 @@ def cmd_summary(a):
             if not math.isfinite(w["E_red_MPa"]):
                 continue
             full = w["sites_carried"] == a.sites
-            ax.errorbar(w["T_C"], w["E_red_MPa"], yerr=w["E_red_sd_MPa"] if full or
-                        w["sites_carried"] > 1 else None, fmt="o", color=c, capsize=3,
+            sd = w["E_red_sd_MPa"]
+            ax.errorbar(w["T_C"], w["E_red_MPa"], yerr=sd if math.isfinite(sd) else None,
+                        fmt="o", color=c, capsize=3,
                         markerfacecolor=c if full else "white")
         bx.plot(t, [w["x_over_rp"] for w in sel], "o-", color=line.get_color(), label=f"r = {r:g} µm")
     ax.axvline(100.0, color="0.6", linestyle=":", label="$T_g$")
