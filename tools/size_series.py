@@ -124,9 +124,9 @@ def cmd_summary(a):
     for r in radii:
         sel = [w for w in rows if w["r_um"] == r]
         t = [w["T_C"] for w in sel]
-        fin = [w for w in sel if math.isfinite(w["E_red_MPa"])]
-        line, = ax.plot([w["T_C"] for w in fin], [w["E_red_MPa"] for w in fin], "-",
-                        label=f"r = {r:g} µm")
+        e = [w["E_red_MPa"] for w in sel]    # NaN (gave way) breaks the line
+        line, = ax.plot(t if any(map(math.isfinite, e)) else [], e if any(map(math.isfinite, e))
+                        else [], "-", label=f"r = {r:g} µm")
         c = line.get_color()
         for w in sel:    # filled: every site carried the load; open: only some did
             if not math.isfinite(w["E_red_MPa"]):
