@@ -50,6 +50,17 @@ def cmd_setup(a):
     return 0
 
 
+def write_csv(path, comments, rows):
+    """comment lines (without '# '), the header of the rows' keys, one line per row"""
+    cols = list(rows[0])
+    with open(path, "w") as f:
+        for c in comments:
+            f.write(f"# {c}\n")
+        f.write(",".join(cols) + "\n")
+        for row in rows:
+            f.write(",".join(f"{row[c]:.6g}" for c in cols) + "\n")
+
+
 def last_row(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
@@ -105,13 +116,9 @@ def cmd_summary(a):
                 E_red_MPa=np.mean(ok) * 1e-6 if ok else float("nan"),
                 E_red_sd_MPa=np.std(ok) * 1e-6 if len(ok) > 1 else float("nan"),
                 P_max_over_load=np.mean([P for _, P, _ in sites]) / g["load"]))
-    cols = list(rows[0])
-    with open(os.path.join(a.out, "size.csv"), "w") as f:
-        f.write("# E_red: mean over the sites that carried the load (P at the deepest point >= "
-                f"{CARRIED} of it); the heating run's state after the quench\n")
-        f.write(",".join(cols) + "\n")
-        for row in rows:
-            f.write(",".join(f"{row[c]:.6g}" for c in cols) + "\n")
+    write_csv(os.path.join(a.out, "size.csv"),
+              ["E_red: mean over the sites that carried the load (P at the deepest point >= "
+               f"{CARRIED} of it); the heating run's state after the quench"], rows)
     print(f"{'r (um)':>7} {'T (C)':>6} {'x/r_p':>7} {'dp/r_p':>8} {'Z':>5} {'h/d':>5} {'phi':>6} "
           f"{'sites':>5} {'E_red (MPa)':>12} {'sd':>6} {'P/load':>6}")
     for w in rows:
@@ -184,22 +191,17 @@ def split(a, radii, temps):
     Es = make_potentials.parameters(m, 1.5e-6, 383.15, t_hold=a.hold)["Estar"]
     rcrit = make_potentials.critical_radius(m, Es)
     rfull = make_potentials.full_deformation_radius(m, Es)
-    cols = list(out[0])
-    with open(os.path.join(a.out, "split.csv"), "w") as f:
-        f.write("# after the hold (heating from T_hold - 10 C at 15 C/min, quench): neck x/r_p and "
+    comments = ["after the hold (heating from T_hold - 10 C at 15 C/min, quench): neck x/r_p and "
                 "delta_p/r_p with surface forces only (tau_s = 1e30 s) and with viscous sintering; "
                 "areas in (x/r_p)^2; ratio = surface / viscous; jkr_a_over_r, delta_sf_over_r: the "
                 "free pair's surface-force neck and overlap (generator); free_pair_viscous: "
-                "t_hold / tau_1\n")
-        for T in temps:
-            rx = cross[T]
-            f.write(f"# {T:g} C: surface = viscous at r = {rx if rx else float('nan'):.4g} um\n")
-        f.write(f"# Mazur's r_crit at E(110 C, {a.hold:g} s) = {rcrit * 1e6:.4g} um; the paper's "
-                f"1.055 um; a free pair reaches the fully sintered overlap by surface forces "
-                f"alone below {rfull * 1e6:.4g} um (110 C)\n")
-        f.write(",".join(cols) + "\n")
-        for w in out:
-            f.write(",".join(f"{w[c]:.6g}" for c in cols) + "\n")
+                "t_hold / tau_1"]
+    comments += [f"{T:g} C: surface = viscous at r = {cross[T] if cross[T] else float('nan'):.4g} um"
+                 for T in temps]
+    comments.append(f"Mazur's r_crit at E(110 C, {a.hold:g} s) = {rcrit * 1e6:.4g} um; the paper's "
+                    f"1.055 um; a free pair reaches the fully sintered overlap by surface forces "
+                    f"alone below {rfull * 1e6:.4g} um (110 C)")
+    write_csv(os.path.join(a.out, "split.csv"), comments, out)
     print(f"{'T (C)':>6} {'r (um)':>7} {'x/r_p surface':>14} {'x/r_p total':>12} {'surface':>8} "
           f"{'viscous':>8} {'ratio':>6} {'dp_sf/phi':>9}")
     for w in out:
