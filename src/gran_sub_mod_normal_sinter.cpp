@@ -81,6 +81,10 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   inv_rp_ref = 0.0;
   fa_contact = 0.0;
   temperature_dependent = 0;
+  tau_a = NULL_COEFF;
+  n_a = invn_a = phin_a = 1.0;
+  inv_fa_tau_a = 0.0;
+  pokluda = 0;
   contact_force = &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 0>;
 
   // delta_p and k are scalars: kept as they are when the owner of a pair flips
@@ -382,10 +386,18 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     // following run (or a restart) recomputes from the history, so that a run split
     // in two is one run. The branches are applied again to the sintered delta_p
     // (a projection: a second call at the same delta changes nothing).
-    if (tau_s > 0.0) {
-      // rate = 1 / (f_a tau_s) of the contact
-      const double rate = (temperature_dependent ? sintering_rate() : inv_fa_tau) / (size * size);
-      delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, rate, gm->dt);
+    if (tau_s > 0.0 || inv_fa_tau_a > 0.0) {
+      // rates of the contact: 1 / (f_a tau) at its temperature and size
+      const double shift = temperature_dependent ? inverse_shift() : 1.0;
+      const double size2 = size * size;
+      if (tau_s > 0.0) {
+        double rate = inv_fa_tau * shift / size2;
+        if (pokluda) rate *= pokluda_factor(delta_p * inv_rp);
+        delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, rate, gm->dt);
+      }
+      // the adhesion-driven law of the combined variants, the two laws split over the step
+      if (inv_fa_tau_a > 0.0)
+        delta_p = adhesion_step(delta_p, rp, inv_rp, Fep, inv_fa_tau_a * shift / size2, gm->dt);
       Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
     }
     history[0] = wall ? 0.5 * delta_p : delta_p;

@@ -64,10 +64,21 @@ namespace Granular_NS {
     // the force loop for one psi case and sintering exponent case, chosen in
     // coeffs_to_local()
     double (GranSubModNormalSinter::*contact_force)();
-    // 1/(f_a tau_s) of the contact in gm, for models whose tau_s varies from contact to
-    // contact (temperature_dependent = 1: sinter/wlf); sinter uses inv_fa_tau itself
+    // temperature_dependent = 1 (sinter/wlf): the laws' rates vary from contact to contact
+    // with 1 / a_T of the contact's temperature
     int temperature_dependent;
-    virtual double sintering_rate() { return inv_fa_tau; }
+    virtual double inverse_shift() { return 1.0; }
+    // the combined variants (sinter/combined, sinter/wlf/combined): a second, adhesion-
+    // driven law du_a/dt = (f_ep / f_a) / tau_a in u_a = (delta_p / r_p)^n_a added to
+    // the sintering law (inv_fa_tau_a = 1 / (f_a tau_a), 0: none), and the modified
+    // Frenkel (Pokluda) rate of the viscous law for radii that grow (pokluda = 1)
+    double tau_a, n_a, invn_a, phin_a, inv_fa_tau_a;
+    int pokluda;
+    void read_combined_law(int index);
+    double adhesion_step(double delta_p, double rp, double inv_rp, double fep, double rate,
+                         double dt) const;
+    // Pokluda's neck rate over Frenkel's at the plastic overlap x = delta_p / r_p
+    static double pokluda_factor(double x);
     template <int PSI, int NS> double contact_force_t();
 
     // the laws for two spheres at overlap delta with r_p = 2 R_eff (inv_rp = 1 / r_p):

@@ -43,7 +43,7 @@ GranSubModNormalSinterWLF::GranSubModNormalSinterWLF(GranularModel *gm, LAMMPS *
   temperature_dependent = 1;
   T_ref = C1 = C2 = 0.0;
   T_last = -1.0;
-  rate_last = 0.0;
+  shift_last = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -62,7 +62,7 @@ void GranSubModNormalSinterWLF::coeffs_to_local()
                "Illegal {} normal model: C2 = {} must be > 0 and below T_ref = {} "
                "(T_ref - C2 is the temperature at which the viscosity diverges)",
                name, C2, T_ref);
-  T_last = -1.0;    // no cached rate
+  T_last = -1.0;    // no cached shift
 }
 
 /* ----------------------------------------------------------------------
@@ -107,13 +107,13 @@ double GranSubModNormalSinterWLF::inverse_shift(double T, double T_ref, double C
 }
 
 /* ----------------------------------------------------------------------
-   1 / (f_a tau_s(T)) at the contact temperature T = (T_i + T_j) / 2: the neck
+   1 / a_T at the contact temperature T = (T_i + T_j) / 2: the neck
    lies between the two centres, and for equal spheres conducting heat
    through it, its temperature is the mean. The last temperature's rate is
    kept: at a uniform temperature the shift is computed once.
 ------------------------------------------------------------------------- */
 
-double GranSubModNormalSinterWLF::sintering_rate()
+double GranSubModNormalSinterWLF::inverse_shift()
 {
   const double Ti = gm->Ti, Tj = gm->Tj;
   if (!(Ti >= 0.0 && Tj >= 0.0)) {
@@ -130,7 +130,7 @@ double GranSubModNormalSinterWLF::sintering_rate()
   const double T = 0.5 * (Ti + Tj);
   if (T != T_last) {
     T_last = T;
-    rate_last = inv_fa_tau * inverse_shift(T, T_ref, C1, C2);
+    shift_last = inverse_shift(T, T_ref, C1, C2);
   }
-  return rate_last;
+  return shift_last;
 }

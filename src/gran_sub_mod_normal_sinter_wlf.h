@@ -42,8 +42,8 @@ namespace Granular_NS {
 
    protected:
     double T_ref, C1, C2;
-    double T_last, rate_last;    // the last contact temperature and its rate
-    double sintering_rate() override;
+    double T_last, shift_last;    // the last contact temperature and its 1 / a_T
+    double inverse_shift() override;
   };
 
 }    // namespace Granular_NS

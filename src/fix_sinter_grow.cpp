@@ -1,0 +1,359 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the lammps-sinter package, distributed under the
+   GNU General Public License, as LAMMPS.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   fix sinter/grow: particles whose radii grow as their necks fill, at
+   constant volume and mass (Pokluda, Bellehumeur, Vlachopoulos, AIChE J. 43
+   (1997) 3253, for two spheres; here for any number of pair and wall
+   contacts). fix adapt's "atom diameter" sets one value for a whole group
+   (an equal-style variable); a per-atom root needs this fix.
+
+   Each step (pre_force: after the neighbour decision, before the forces) the
+   owned atoms of the group get the radius that conserves their volume, from
+   the positions of this step and the neighbours' radii of the last (one
+   Newton solve per atom, a Jacobi sweep), then the ghosts get it. Only real
+   steps change radii (not setup, not run 0): restarted runs continue exactly.
+   The neighbour lists stay valid: a rebuild is forced when an atom's
+   displacement plus growth since the last build exceeds half the skin, and
+   the growth within one run must stay below half the skin (checked), as
+   pair granular sets the neighbour and ghost cutoffs from the radii at init.
+------------------------------------------------------------------------- */
+
+#include "fix_sinter_grow.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_store_atom.h"
+#include "force.h"
+#include "group.h"
+#include "math_const.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static constexpr int MAX_NEWTON = 50;
+static constexpr int MAX_CONTACTS = 64;
+
+/* ---------------------------------------------------------------------- */
+
+FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr),
+    anew(nullptr), nmax(0), nforced(0)
+{
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "Fix sinter/grow requires atom attributes radius and rmass (atom_style sphere)");
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "wall") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sinter/grow wall", error);
+      wall_ids.emplace_back(arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Unknown fix sinter/grow keyword {}: expected wall", arg[iarg]);
+  }
+
+  scalar_flag = vector_flag = 1;
+  size_vector = 3;
+  extscalar = extvector = 0;
+  global_freq = 1;
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+  comm_forward = 1;
+
+  id_store = std::string(id) + "_SINTER_GROW_A0";
+}
+
+/* ----------------------------------------------------------------------
+   a0 per atom, carried with the atoms and in restart files: a fix of the
+   same ID defined after read_restart gets its values back (a fix may add
+   another fix only after its own construction)
+------------------------------------------------------------------------- */
+
+void FixSinterGrow::post_constructor()
+{
+  store = dynamic_cast<FixStoreAtom *>(
+      modify->add_fix(fmt::format("{} {} STORE/ATOM 1 0 0 1", id_store, group->names[igroup])));
+  if (store->restart_reset)
+    store->restart_reset = 0;
+  else {
+    const double *radius = atom->radius;
+    const int *mask = atom->mask;
+    for (int i = 0; i < atom->nlocal; i++) store->vstore[i] = (mask[i] & groupbit) ? radius[i] : 0.0;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSinterGrow::~FixSinterGrow()
+{
+  if (modify->nfix) modify->delete_fix(id_store);
+  memory->destroy(xbuild);
+  memory->destroy(rbuild);
+  memory->destroy(anew);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSinterGrow::setmask()
+{
+  return POST_INTEGRATE | PRE_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSinterGrow::init()
+{
+  store = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(id_store));
+  if (!store) error->all(FLERR, "Fix sinter/grow {} lost its storage fix {}", id, id_store);
+  if (!force->pair || !force->pair_match("^granular", 0))
+    error->all(FLERR, "Fix sinter/grow requires pair_style granular");
+
+  walls.clear();
+  for (const auto &wid : wall_ids) {
+    Fix *f = modify->get_fix_by_id(wid);
+    if (!f) error->all(FLERR, "Fix sinter/grow: wall fix ID {} does not exist", wid);
+    if (!utils::strmatch(f->style, "^wall/gran"))
+      error->all(FLERR, "Fix sinter/grow: fix {} is a {}, not a fix wall/gran", wid, f->style);
+    if (!f->peratom_flag || f->size_peratom_cols < 8)
+      error->all(FLERR,
+                 "Fix sinter/grow: fix {} must have the contacts keyword (its per-atom contact "
+                 "points give the wall caps)",
+                 wid);
+    walls.push_back(f);
+  }
+
+  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_SIZE);
+
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSinterGrow::init_list(int, NeighList *ptr)
+{
+  list = ptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSinterGrow::grow_local()
+{
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(xbuild);
+    memory->destroy(rbuild);
+    memory->destroy(anew);
+    memory->create(xbuild, nmax, 3, "sinter/grow:xbuild");
+    memory->create(rbuild, nmax, "sinter/grow:rbuild");
+    memory->create(anew, nmax, "sinter/grow:anew");
+  }
+}
+
+/* ----------------------------------------------------------------------
+   setup: no growth (radii change on real steps only); the reference state of
+   the skin check
+------------------------------------------------------------------------- */
+
+void FixSinterGrow::setup_pre_force(int)
+{
+  grow_local();
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    for (int k = 0; k < 3; k++) xbuild[i][k] = atom->x[i][k];
+    rbuild[i] = atom->radius[i];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   before the neighbour decision: force a rebuild this step when a contact
+   could have been missed, i.e. when displacement plus growth since the last
+   build exceeds half the skin for some atom (LAMMPS's own check counts the
+   displacement only)
+------------------------------------------------------------------------- */
+
+void FixSinterGrow::post_integrate()
+{
+  const double **x = (const double **) atom->x;
+  const double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  double worst = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    const double growth = radius[i] - rbuild[i];
+    if (growth <= 0.0) continue;
+    const double dx = x[i][0] - xbuild[i][0], dy = x[i][1] - xbuild[i][1],
+                 dz = x[i][2] - xbuild[i][2];
+    worst = MAX(worst, sqrt(dx * dx + dy * dy + dz * dz) + growth);
+  }
+  double all;
+  MPI_Allreduce(&worst, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (all > 0.5 * neighbor->skin) {
+    next_reneighbor = update->ntimestep;
+    nforced++;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the root a of f(a) = a^3 - a0^3 - 1/4 sum h^2 (3 a - h), h the height of
+   each cap (V_cap = pi h^2 (3 a - h) / 3): pair contact at distance d with a
+   sphere of radius rj, cut by the plane of the intersection circle,
+   h = (rj^2 - (a - d)^2) / (2 d); plane at distance d: h = a - d.
+   Newton from the current radius; f is increasing in a.
+------------------------------------------------------------------------- */
+
+double FixSinterGrow::conserved_radius(double a0, double a, int ncontacts, const double *d,
+                                       const double *rj)
+{
+  const double a03 = a0 * a0 * a0;
+  for (int it = 0; it < MAX_NEWTON; it++) {
+    double f = a * a * a - a03, df = 3.0 * a * a;
+    for (int k = 0; k < ncontacts; k++) {
+      double h, dh;
+      if (rj[k] < 0.0) {
+        h = a - d[k];
+        dh = 1.0;
+      } else {
+        h = (rj[k] * rj[k] - (a - d[k]) * (a - d[k])) / (2.0 * d[k]);
+        dh = (d[k] - a) / d[k];
+      }
+      if (h <= 0.0) continue;
+      f -= 0.25 * h * h * (3.0 * a - h);
+      df -= 0.25 * (2.0 * h * dh * (3.0 * a - h) + h * h * (3.0 - dh));
+    }
+    const double step = f / df;
+    a -= step;
+    if (fabs(step) <= 2.0 * DBL_EPSILON * a) break;
+  }
+  return a;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSinterGrow::pre_force(int)
+{
+  grow_local();
+  double **x = atom->x;
+  double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double *a0 = store->vstore;
+
+  // the reference of the skin check after each rebuild (atoms migrate only then)
+  if (neighbor->ago == 0)
+    for (int i = 0; i < nlocal; i++) {
+      for (int k = 0; k < 3; k++) xbuild[i][k] = x[i][k];
+      rbuild[i] = radius[i];
+    }
+
+  double d[MAX_CONTACTS], rj[MAX_CONTACTS];
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    anew[i] = radius[i];
+    if (!(mask[i] & groupbit)) continue;
+    int nc = 0;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double r = sqrt(dx * dx + dy * dy + dz * dz);
+      if (r >= radius[i] + radius[j] || r <= fabs(radius[i] - radius[j])) continue;
+      if (nc == MAX_CONTACTS) error->one(FLERR, "Fix sinter/grow: atom has more than {} contacts", MAX_CONTACTS);
+      d[nc] = r;
+      rj[nc++] = radius[j];
+    }
+    // wall contacts: the contact point of the wall fix's last evaluation
+    for (auto *w : walls) {
+      const double *c = w->array_atom[i];
+      if (c[0] == 0.0) continue;
+      const double dx = x[i][0] - c[4], dy = x[i][1] - c[5], dz = x[i][2] - c[6];
+      const double r = sqrt(dx * dx + dy * dy + dz * dz);
+      if (r >= radius[i]) continue;
+      if (nc == MAX_CONTACTS) error->one(FLERR, "Fix sinter/grow: atom has more than {} contacts", MAX_CONTACTS);
+      d[nc] = r;
+      rj[nc++] = -1.0;
+    }
+    anew[i] = conserved_radius(a0[i], radius[i], nc, d, rj);
+    // pair granular sets the neighbour cutoff (bins, stencils, ghosts) from the radii
+    // at the start of a run: a contact of two grown spheres lies within it while
+    // 2 a <= cutneighmax, i.e. while the growth in a run stays below half the skin
+    if (2.0 * anew[i] > neighbor->cutneighmax)
+      error->one(FLERR,
+                 "Fix sinter/grow: atom {} grew to radius {:.6g} ({:.6g} a0), beyond half the "
+                 "neighbour cutoff {:.6g} of this run: use a larger skin (neighbor command) or "
+                 "shorter runs",
+                 atom->tag[i], anew[i], anew[i] / a0[i], neighbor->cutneighmax);
+  }
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    radius[i] = anew[i];
+  }
+  comm->forward_comm(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSinterGrow::pack_forward_comm(int n, int *list_send, double *buf, int, int *)
+{
+  const double *radius = atom->radius;
+  for (int i = 0; i < n; i++) buf[i] = radius[list_send[i]];
+  return n;
+}
+
+void FixSinterGrow::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *radius = atom->radius;
+  for (int i = 0; i < n; i++) radius[first + i] = buf[i];
+}
+
+/* ----------------------------------------------------------------------
+   scalar: mean a / a0 of the group; vector: [1] mean a / a0, [2] max a / a0,
+   [3] neighbour rebuilds forced by growth
+------------------------------------------------------------------------- */
+
+double FixSinterGrow::compute_scalar()
+{
+  return compute_vector(0);
+}
+
+double FixSinterGrow::compute_vector(int n)
+{
+  if (n == 2) return (double) nforced;
+  const double *radius = atom->radius;
+  const double *a0 = store->vstore;
+  const int *mask = atom->mask;
+  double local[3] = {0.0, 0.0, 0.0}, all[3];
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && a0[i] > 0.0) {
+      const double g = radius[i] / a0[i];
+      local[0] += g;
+      local[1] += 1.0;
+      local[2] = MAX(local[2], g);
+    }
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&local[2], &all[2], 1, MPI_DOUBLE, MPI_MAX, world);
+  if (n == 1) return all[2];
+  return (all[1] > 0.0) ? all[0] / all[1] : 1.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSinterGrow::memory_usage()
+{
+  return (double) nmax * 5 * sizeof(double);
+}

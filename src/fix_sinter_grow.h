@@ -1,0 +1,71 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the lammps-sinter package, distributed under the
+   GNU General Public License, as LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(sinter/grow,FixSinterGrow);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SINTER_GROW_H
+#define LMP_FIX_SINTER_GROW_H
+
+#include "fix.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+/* Radius growth at constant volume (doc/fix_sinter_grow.rst): each step the
+   radius a of a particle is the root of
+     4/3 pi a^3 - sum of the caps its contacts cut off = 4/3 pi a0^3,
+   a0 its radius when the fix was defined (kept in restart files); the caps of
+   pair contacts are cut by the plane of the neck circle, those of wall contacts
+   (fix wall/gran ... contacts) by the wall. Mass is unchanged. */
+
+class FixSinterGrow : public Fix {
+ public:
+  FixSinterGrow(class LAMMPS *, int, char **);
+  ~FixSinterGrow() override;
+  int setmask() override;
+  void post_constructor() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void setup_pre_force(int) override;
+  void post_integrate() override;
+  void pre_force(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  double memory_usage() override;
+
+  // the radius a >= a of the start with a^3 - a0^3 = sum of the caps / (4/3 pi) for
+  // contacts at centre distances d[k] with spheres of radii rj[k] (rj < 0: a plane at
+  // distance d[k]); used by the fix and the tests
+  static double conserved_radius(double a0, double a, int ncontacts, const double *d,
+                                 const double *rj);
+
+ private:
+  std::string id_store;
+  class FixStoreAtom *store;            // a0 of each atom (migrates, restart)
+  std::vector<std::string> wall_ids;    // fix wall/gran (with contacts) of the walls
+  std::vector<class Fix *> walls;
+  class NeighList *list;
+  double **xbuild, *rbuild, *anew;      // positions and radii at the last build, new radii
+  int nmax;
+  bigint nforced;                       // rebuilds forced by growth
+  void grow_local();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
