@@ -42,6 +42,7 @@
 #include "update.h"
 
 #include <cfloat>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -140,7 +141,11 @@ void FixSinterGrow::init()
     walls.push_back(f);
   }
 
-  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_SIZE);
+  // a half list with newton off has each pair of an owned atom and a ghost on both
+  // ranks, so that every owned atom sees all its contacts without a reverse
+  // communication (a full list would be taken by LAMMPS to derive the half lists of
+  // other requests, e.g. compute pair/local, for which it has no size method)
+  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
 
 }
 
@@ -163,6 +168,9 @@ void FixSinterGrow::grow_local()
     memory->create(xbuild, nmax, 3, "sinter/grow:xbuild");
     memory->create(rbuild, nmax, "sinter/grow:rbuild");
     memory->create(anew, nmax, "sinter/grow:anew");
+    ncontact.resize(nmax);
+    cdist.resize((size_t) nmax * MAX_CONTACTS);
+    cradius.resize((size_t) nmax * MAX_CONTACTS);
   }
 }
 
@@ -261,34 +269,45 @@ void FixSinterGrow::pre_force(int)
       rbuild[i] = radius[i];
     }
 
-  double d[MAX_CONTACTS], rj[MAX_CONTACTS];
+  // the contacts of each owned atom of the group: centre distance and the other radius
+  // (-1: a wall plane); a pair of owned atoms is listed once, for both
+  std::fill(ncontact.begin(), ncontact.begin() + nlocal, 0);
+  auto add = [&](int i, double r, double rj) {
+    if (i >= nlocal || !(mask[i] & groupbit)) return;
+    if (ncontact[i] == MAX_CONTACTS)
+      error->one(FLERR, "Fix sinter/grow: atom {} has more than {} contacts", atom->tag[i],
+                 MAX_CONTACTS);
+    const int k = i * MAX_CONTACTS + ncontact[i]++;
+    cdist[k] = r;
+    cradius[k] = rj;
+  };
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    anew[i] = radius[i];
-    if (!(mask[i] & groupbit)) continue;
-    int nc = 0;
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
       if (r >= radius[i] + radius[j] || r <= fabs(radius[i] - radius[j])) continue;
-      if (nc == MAX_CONTACTS) error->one(FLERR, "Fix sinter/grow: atom has more than {} contacts", MAX_CONTACTS);
-      d[nc] = r;
-      rj[nc++] = radius[j];
+      add(i, r, radius[j]);
+      add(j, r, radius[i]);
     }
-    // wall contacts: the contact point of the wall fix's last evaluation
-    for (auto *w : walls) {
+  }
+  // wall contacts: the contact point of the wall fix's last evaluation
+  for (auto *w : walls)
+    for (int i = 0; i < nlocal; i++) {
       const double *c = w->array_atom[i];
       if (c[0] == 0.0) continue;
       const double dx = x[i][0] - c[4], dy = x[i][1] - c[5], dz = x[i][2] - c[6];
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
-      if (r >= radius[i]) continue;
-      if (nc == MAX_CONTACTS) error->one(FLERR, "Fix sinter/grow: atom has more than {} contacts", MAX_CONTACTS);
-      d[nc] = r;
-      rj[nc++] = -1.0;
+      if (r < radius[i]) add(i, r, -1.0);
     }
-    anew[i] = conserved_radius(a0[i], radius[i], nc, d, rj);
+
+  for (int i = 0; i < nlocal; i++) {
+    anew[i] = radius[i];
+    if (!(mask[i] & groupbit)) continue;
+    const int k = i * MAX_CONTACTS;
+    anew[i] = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k]);
     // pair granular sets the neighbour cutoff (bins, stencils, ghosts) from the radii
     // at the start of a run: a contact of two grown spheres lies within it while
     // 2 a <= cutneighmax, i.e. while the growth in a run stays below half the skin
@@ -299,10 +318,7 @@ void FixSinterGrow::pre_force(int)
                  "shorter runs",
                  atom->tag[i], anew[i], anew[i] / a0[i], neighbor->cutneighmax);
   }
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    radius[i] = anew[i];
-  }
+  for (int i = 0; i < nlocal; i++) radius[i] = anew[i];
   comm->forward_comm(this);
 }
 
@@ -355,5 +371,5 @@ double FixSinterGrow::compute_vector(int n)
 
 double FixSinterGrow::memory_usage()
 {
-  return (double) nmax * 5 * sizeof(double);
+  return (double) nmax * (5 + 2 * MAX_CONTACTS) * sizeof(double) + nmax * sizeof(int);
 }

@@ -60,6 +60,8 @@ class FixSinterGrow : public Fix {
   std::vector<class Fix *> walls;
   class NeighList *list;
   double **xbuild, *rbuild, *anew;      // positions and radii at the last build, new radii
+  std::vector<int> ncontact;            // contacts of each owned atom
+  std::vector<double> cdist, cradius;   // their distances and other radii (-1: wall)
   int nmax;
   bigint nforced;                       // rebuilds forced by growth
   void grow_local();

@@ -75,10 +75,13 @@ void GranSubModNormalSinter::read_combined_law(int index)
 double GranSubModNormalSinter::adhesion_step(double delta_p, double rp, double inv_rp, double fep,
                                              double rate, double dt) const
 {
-  const double u = pow(delta_p * inv_rp, n_a) + dt * fep * rate;
+  // n_a = 3 (the paper's surface law) as sinter computes it: the same arithmetic
+  const double x = delta_p * inv_rp;
+  const bool cube = (n_a == 3.0);
+  const double u = (cube ? x * x * x : pow(x, n_a)) + dt * fep * rate;
   if (u <= 0.0) return 0.0;
   if (u >= phin_a) return phi * rp;
-  return rp * pow(u, invn_a);
+  return rp * (cube ? cbrt(u) : pow(u, invn_a));
 }
 
 /* ----------------------------------------------------------------------

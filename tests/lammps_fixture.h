@@ -192,6 +192,32 @@ inline Packing packing(const std::string &newton, const std::string &procs, int 
   return p;
 }
 
+// the packing with sinter/combined (tau_s n tau_a n_a growth = "20 1 30 3 1": viscous
+// and adhesion-driven laws, Pokluda's rate) and fix sinter/grow on pairs and the base
+// wall (whose fix gets the contacts keyword the growth reads)
+inline Packing grown_packing(const std::string &newton, const std::string &procs, int nxy, int nz)
+{
+  Packing p = packing(newton, procs, nxy, nz, "20 1 30 3 1", true);
+  auto combined = [](std::string &line) {
+    for (const std::string from : {"pair_coeff * * sinter ", "wall/gran granular sinter "}) {
+      const auto at = line.find(from);
+      if (at != std::string::npos) line.replace(at, from.size(), from.substr(0, from.size() - 1) + "/combined ");
+    }
+  };
+  for (auto &line : p.system) combined(line);
+  std::vector<std::string> dynamics;
+  for (auto line : p.dynamics) {
+    combined(line);
+    if (line.rfind("fix wall ", 0) == 0) {
+      dynamics.push_back(line + " contacts");
+      dynamics.push_back("fix grow all sinter/grow wall wall");
+    } else
+      dynamics.push_back(line);
+  }
+  p.dynamics = dynamics;
+  return p;
+}
+
 // the contact model words of the tests: sinter with the given coefficients,
 // velocity damping, no tangential force; wlf = "T_ref C1 C2": sinter/wlf
 inline std::string sinter_model(double k1, double eta, double kcrit, double kc, double phi,

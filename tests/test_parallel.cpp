@@ -17,8 +17,9 @@ using namespace sinter_test;
 namespace {
 
 struct Result {
-  std::vector<double> x;
+  std::vector<double> x, radius;
   double neck[5];
+  double grown = 0.0;
 };
 
 // positions and compute neck/radius of a finished run
@@ -26,6 +27,7 @@ Result collect(LAMMPS_NS::LAMMPS *lmp)
 {
   Result r;
   r.x = gather(lmp, "x", 3);
+  r.radius = gather(lmp, "radius", 1);
   for (int k = 0; k < 5; k++) r.neck[k] = eval(lmp, "c_neck[" + std::to_string(k + 1) + "]");
   return r;
 }
@@ -101,6 +103,10 @@ template <class Run> Result expect_two_ranks_match_one(Run run, const std::strin
            d);
     EXPECT_LT(d, 1e-10) << label;
     EXPECT_EQ(r->neck[2], on1.neck[2]) << label;
+    double dr = 0.0;
+    for (size_t i = 0; i < on1.radius.size(); i++)
+      dr = std::max(dr, std::fabs(r->radius[i] - on1.radius[i]));
+    EXPECT_LT(dr, 1e-12) << label << ": radii";
   }
   return on1;
 }
@@ -217,3 +223,25 @@ TEST(Parallel, PeriodicImagesCountedOnce)
 }
 
 }    // namespace
+
+// sinter/combined with fix sinter/grow: radii grow on the rank that owns the atom and
+// reach the ghosts (periodic images and other ranks) before the forces
+Result run_grown(MPI_Comm comm, const std::string &newton, const std::string &procs)
+{
+  auto *lmp = open_lammps(comm);
+  const auto p = grown_packing(newton, procs, 6, 3);
+  cmds(lmp, p.system);
+  cmds(lmp, p.dynamics);
+  cmd(lmp, "run 1000");
+  Result r = collect(lmp);
+  r.grown = eval(lmp, "f_grow[2]");
+  delete lmp;
+  return r;
+}
+
+TEST(Parallel, GrowingPackingTwoRanksMatchOneRank)
+{
+  const Result on1 = expect_two_ranks_match_one(run_grown, "sinter/combined + sinter/grow");
+  EXPECT_GT(on1.neck[2], 200.0);
+  EXPECT_GT(on1.grown, 1.005);
+}
