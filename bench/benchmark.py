@@ -67,9 +67,11 @@ def parse_log(path):
     text = open(path).read()
     loops = re.findall(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
     pairs = re.findall(r"^Pair\s+\|\s+\S+\s+\|\s+(\S+)\s+\|", text, re.M)
+    modifies = re.findall(r"^Modify\s+\|\s+\S+\s+\|\s+(\S+)\s+\|", text, re.M)
     loop, procs, steps, atoms = loops[-1]
     return dict(loop=float(loop), procs=int(procs), steps=int(steps), atoms=int(atoms),
-                pair=float(pairs[-1]) if pairs else float("nan"))
+                pair=float(pairs[-1]) if pairs else float("nan"),
+                modify=float(modifies[-1]) if modifies else float("nan"))
 
 
 def paired(a, b):
@@ -131,16 +133,19 @@ def main(argv=None):
     in_force = os.path.join(HERE, "in.force")
     print(f"1. force cost, frozen 2178-particle packing, 1 and 2 ranks (fastest of {a.repeat} interleaved runs)")
     nforce = 4000 // q
-    times = {m: [] for m in ("sinter", "wlf", "hooke", "classic")}
+    times = {m: [] for m in ("sinter", "wlf", "combined", "grow", "hooke", "classic")}
     # the same evaluations on 2 ranks, interleaved with the 1-rank ones: the
     # speed-up LAMMPS's own models reach on the same contacts
     loops = {(m, np): [] for m in times for np in (1, 2)}
+    modify_times = {m: [] for m in times}
     for _ in range(a.repeat):
         for model in times:
             for np in (1, 2):
                 r = lammps(lmp, np, in_force, f"log.force_{model}_{np}",
                            dict(potentials=pot, restart=base, model=model, steps=nforce), out)
                 loops[(model, np)].append(r["loop"])
+                if np == 1:
+                    modify_times[model].append(r["modify"])
                 if np == 1:
                     times[model].append(r["pair"])
     pair = {m: min(v) for m, v in times.items()}
@@ -154,6 +159,14 @@ def main(argv=None):
            f"median of paired runs {paired(times['sinter'], times['classic']):.3f}")
     record("force", "ratio sinter/wlf / sinter (uniform temperature, heat none)", pair["wlf"] / pair["sinter"],
            "", f"goal <= 1.15; median of paired runs {paired(times['wlf'], times['sinter']):.3f}")
+    record("force", "ratio sinter/combined / sinter (Pair)", pair["combined"] / pair["sinter"], "",
+           f"median of paired runs {paired(times['combined'], times['sinter']):.3f}")
+    record("force", "fix sinter/grow: Modify time / Pair time of sinter/combined",
+           min(modify_times["grow"]) / pair["combined"], "",
+           f"median {statistics.median(modify_times['grow']) / pair['combined']:.3f}")
+    record("force", "loop time ratio sinter/combined + sinter/grow / sinter/combined",
+           min(loops[("grow", 1)]) / min(loops[("combined", 1)]), "",
+           f"median of paired runs {paired(loops[('grow', 1)], loops[('combined', 1)]):.3f}")
     for m in times:
         record("force", f"speed-up 2 ranks / 1 rank, {m}, frozen packing",
                min(loops[(m, 1)]) / min(loops[(m, 2)]), "",

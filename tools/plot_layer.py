@@ -5,7 +5,9 @@ modified Frenkel for tau_s = 666 s, and the layer thickness against time.
 Prints the ratio simulation / Frenkel at the report times.
 
 Curves given with --reference (reference results shipped with the example) are
-drawn thin and dashed, labelled "(reference)".
+drawn thin and dashed, labelled "(reference)". A run whose particles grew (column
+radius_over_a0 > 1: fix sinter/grow) is drawn as x / r_p0 = x/r_p a/a0, the neck
+over the radius before growth, as the modified Frenkel curve is x / a0.
 
 usage: plot_layer.py [--out layer.png] [--tau-s 666] [--times 20,60,120,180]
                      CSV... [--reference CSV]...
@@ -50,7 +52,7 @@ def main(argv=None):
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
     t_max = 0.0
     print(f"ratio of mean x/r_p to Frenkel sqrt(t/{a.tau_s:g} s):")
-    print("run".ljust(28) + "".join(f"{t:>9g} s" for t in times))
+    print("run".ljust(40) + "".join(f"{t:>9g} s" for t in times))
     runs = [(p, False) for p in a.csv] + [(p, True) for p in a.reference if os.path.exists(p)]
     for path, ref in runs:
         d = read_csv(path)
@@ -58,13 +60,18 @@ def main(argv=None):
         label = os.path.splitext(os.path.basename(path))[0] + (" (reference)" if ref else "")
         t_max = max(t_max, t[-1])
         style = dict(ls="--", lw=1) if ref else dict(marker="o", ms=3)
-        ax1.plot(t, d["x_over_rp"], label=label, **style)
+        x = d["x_over_rp"]
+        names = d.dtype.names
+        if "radius_over_a0" in names and np.any(d["radius_over_a0"] > 1.0):
+            x = x * d["radius_over_a0"]
+            label += " (x/r_p0)"
+        ax1.plot(t, x, label=label, **style)
         ax2.plot(t, d["thickness_m"] * 1e6, label=label, **style)
         ratios = []
         for ti in times:
-            v = at(t, d["x_over_rp"], ti)
+            v = at(t, x, ti)
             ratios.append(f"{v / float(frenkel.frenkel(ti, a.tau_s)):>11.3f}" if v else " " * 11)
-        print(label.ljust(28) + "".join(ratios))
+        print(label.ljust(40) + "".join(ratios))
     tt = np.linspace(0.0, t_max, 200)
     ax1.plot(tt, frenkel.frenkel(tt, a.tau_s), "k--", label=f"Frenkel, tau_s = {a.tau_s:g} s")
     ax1.plot(tt, frenkel.modified_frenkel(tt, a.tau_s)[0], "k:",

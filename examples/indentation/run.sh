@@ -13,6 +13,8 @@
 #   --hot            the 110 C law, depth control (defaults below in brackets)
 #   --out DIR        output folder (default: examples/indentation/out [out/hot])
 #   --layer DIR      folder of the sintered layer's restart files (default: OUT/layer_NATOMS)
+#   --model M        the sintering law of the layer (examples/layer/run.sh --model: sinter,
+#                    combined, combined-growth; default sinter, n = 1)
 #   --np N           MPI ranks (default: 2)
 #   --ts "T1 T2 .."  sintering times in s, 0: unsintered (default: "0 20 40 60 90 120 180"
 #                    [20 40 60 90 120 180])
@@ -41,7 +43,7 @@ if [ "$hot" = 1 ]; then
 else
   mode=glass control=load out=$here/out ts="0 20 40 60 90 120 180" natoms=4900 L=90e-6
 fi
-lmp=$top/build/lmp layer="" np=2 every=10 ref=""
+lmp=$top/build/lmp layer="" np=2 every=10 ref="" model=sinter
 speed=0.5e-6 depth=2e-6 pmax=0 radius=63.5e-6 load=1e-3 rate=2e-4
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -53,6 +55,7 @@ while [ $# -gt 0 ]; do
     --lmp) lmp=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --layer) layer=$2; shift 2 ;;
+    --model) model=$2; shift 2 ;;
     --np) np=$2; shift 2 ;;
     --ts) ts=$2; shift 2 ;;
     --restart-every) every=$2; shift 2 ;;
@@ -90,7 +93,7 @@ if [ ! -f "$(state "$tmax")" ] || [ ! -f "$(state 0)" ]; then
   echo "[indentation] sintering the layer for $tmax s (restart files every $every s) in $layer"
   only=(); [ "$tmax" = 0 ] && only=(--deposit-only)
   bash "$top/examples/layer/run.sh" --lmp "$lmp" --out "$layer" --np "$np" --natoms "$natoms" --L "$L" \
-    --n 1 --setup substrate --t-end "$tmax" --name ts "${only[@]}" -- -var restart_every "$every" \
+    --n 1 --model "$model" --setup substrate --t-end "$tmax" --name ts "${only[@]}" -- -var restart_every "$every" \
     -var dump_every "$tmax" "$@"
 fi
 

@@ -9,9 +9,17 @@
 4. on the same packing, each stress-free set-up (--stress-free CSV...) sinters
    faster than the film held by its substrate (--constrained CSV): larger mean
    x/r_p and delta_p/r_p at the end, a lower in-plane stress (tension), and a
-   box that shrank while the constrained one kept its width.
+   box that shrank while the constrained one kept its width;
+5. the combined model (--combined CSV, sinter/combined: both laws at once) is
+   ahead of n = 1 and of n = 3 in delta_p/r_p at every sample;
+6. with radius growth (--growth CSV DUMP): the mean a/a0 grows, and at the
+   end every particle keeps its volume: sphere minus the caps of its pair
+   contacts (minimum image) and of the base wall (z = 0), from the dumped
+   positions and radii, equals 4/3 pi a0^3 with a0 the radius of the first
+   snapshot.
 
 usage: check_layer.py N1.csv N1.dump N3.csv [--constrained CSV --stress-free CSV...]
+                      [--combined CSV] [--growth CSV DUMP]
 """
 import argparse
 import sys
@@ -19,12 +27,12 @@ import sys
 import numpy as np
 
 
-def read_last_dump(path):
-    """box (lo, hi per dim) and per-atom columns of the last snapshot."""
+def read_last_dump(path, which=-1):
+    """box (lo, hi per dim) and per-atom columns of the last (or another) snapshot."""
     with open(path) as f:
         lines = f.readlines()
     starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
-    s = starts[-1]
+    s = starts[which]
     step = int(lines[s + 1])
     n = int(lines[s + 3])
     box = np.array([[float(v) for v in lines[s + 5 + k].split()[:2]] for k in range(3)])
@@ -82,6 +90,57 @@ def check_stress_free(constrained, stress_free):
     return ok
 
 
+def check_combined(n1, n3, path):
+    """check 5: both laws at once are ahead of each alone"""
+    c = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+    t = c["t_s"][1:]
+    d1 = np.interp(t, n1["t_s"], n1["deltap_over_rp"])
+    d3 = np.interp(t, n3["t_s"], n3["deltap_over_rp"])
+    dc = c["deltap_over_rp"][1:]
+    print(f"5. combined delta_p/r_p at {t[-1]:g} s: {dc[-1]:.4e} (n = 1 {d1[-1]:.4e}, "
+          f"n = 3 {d3[-1]:.4e}); smallest lead over the larger of the two "
+          f"{(dc / np.maximum(d1, d3)).min():.3f}")
+    if not np.all((dc > d1) & (dc > d3)):
+        print("   FAIL: the combined model is not ahead of both laws")
+        return False
+    return True
+
+
+def check_growth(path, dump):
+    """check 6: radii grow, volumes are kept"""
+    g = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+    ok = True
+    ratio = g["radius_over_a0"]
+    print(f"6. mean a/a0: {ratio[0]:.6f} -> {ratio[-1]:.6f}")
+    if not (ratio[0] == 1.0 and np.all(np.diff(ratio) > 0)):
+        print("   FAIL: the mean radius does not grow from a0")
+        ok = False
+    _, _, first = read_last_dump(dump, 0)
+    _, box, atoms = read_last_dump(dump)
+    a0 = dict(zip(first["id"], first["radius"]))
+    x = np.stack([atoms["x"], atoms["y"], atoms["z"]], axis=1)
+    r = atoms["radius"]
+    L = box[:, 1] - box[:, 0]
+    worst = 0.0
+    for i in range(len(r)):
+        d = x - x[i]
+        d[:, :2] -= L[:2] * np.round(d[:, :2] / L[:2])
+        dist = np.sqrt((d**2).sum(axis=1))
+        touch = (dist < r[i] + r) & (dist > 0)
+        h = (r[touch] ** 2 - (r[i] - dist[touch]) ** 2) / (2 * dist[touch])
+        caps = (h * h * (3 * r[i] - h)).sum() / 4
+        hw = r[i] - x[i, 2]
+        if hw > 0:
+            caps += hw * hw * (3 * r[i] - hw) / 4
+        worst = max(worst, abs((r[i] ** 3 - caps) / a0[atoms["id"][i]] ** 3 - 1))
+    print(f"   largest relative volume error of a particle at the end: {worst:.2e} "
+          f"(largest a/a0 {max(r[i] / a0[atoms['id'][i]] for i in range(len(r))):.5f})")
+    if worst > 1e-6:
+        print("   FAIL: a particle's volume is not kept")
+        ok = False
+    return ok
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("n1_csv")
@@ -89,6 +148,8 @@ def main():
     ap.add_argument("n3_csv")
     ap.add_argument("--constrained")
     ap.add_argument("--stress-free", nargs="+", default=[])
+    ap.add_argument("--combined")
+    ap.add_argument("--growth", nargs=2, metavar=("CSV", "DUMP"))
     a = ap.parse_args()
     n1_csv, n1_dump, n3_csv = a.n1_csv, a.n1_dump, a.n3_csv
     n1 = np.atleast_1d(np.genfromtxt(n1_csv, delimiter=",", names=True))
@@ -124,6 +185,10 @@ def main():
 
     if a.constrained:
         ok = check_stress_free(a.constrained, a.stress_free) and ok
+    if a.combined:
+        ok = check_combined(n1, n3, a.combined) and ok
+    if a.growth:
+        ok = check_growth(*a.growth) and ok
 
     print("PASS" if ok else "FAIL")
     return 0 if ok else 1

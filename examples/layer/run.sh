@@ -5,6 +5,13 @@
 #   --out DIR        output folder (default: examples/layer/out)
 #   --np N           MPI ranks (default: 2)
 #   --n N            sintering exponent, 1 (tau_s = 666 s) or 3 (110 h) (default 1)
+#   --model M        the sintering law (README.md, "The combined model"):
+#                      sinter          the paper's law with exponent n (default)
+#                      combined        surface forces and viscous flow at once
+#                                      (sinter/combined: n = 1 plus the adhesion-driven
+#                                      n_a = 3 law, the paper's two fits)
+#                      combined-growth the same, with radii that grow at constant volume
+#                                      (fix sinter/grow, modified Frenkel rate)
 #   --t-end T        simulated sintering time in s (default 180)
 #   --natoms N, --L L, --seed S   packing size, box edge (m), seed (default 2178, 60e-6, 4271)
 #   --tc-scale S     collision time / 5 ms, for deposition and sintering (default 1);
@@ -17,7 +24,8 @@
 #                                   substrate, as in the experiment)
 #                      stress-free  box follows the in-plane stress, friction
 #                      frictionless box width fixed, frictionless
-#   --name NAME      run name (default layer_n<N>, layer_n<N>_<S> for another set-up);
+#   --name NAME      run name (default layer_n<N>, layer_combined, layer_combined_growth;
+#                    _<S> appended for another set-up);
 #                    extra -var settings after --
 #   --deposit-only   deposit the packing (if OUT has none yet) and stop: for the
 #                    examples that start from this packing (examples/heating)
@@ -28,6 +36,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 default_setup=free
 deposit_only=0
+model=sinter
 lmp=$top/build/lmp out=$here/out np=2 n=1 t_end=180 natoms=2178 L=60e-6 seed=4271 name="" tc=1.0 dt_set="" setup=$default_setup
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -35,6 +44,7 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --np) np=$2; shift 2 ;;
     --n) n=$2; shift 2 ;;
+    --model) model=$2; shift 2 ;;
     --t-end) t_end=$2; shift 2 ;;
     --natoms) natoms=$2; shift 2 ;;
     --L) L=$2; shift 2 ;;
@@ -55,7 +65,16 @@ case $setup in
   frictionless) setup_vars=(-var lateral fixed -var friction no) ;;
   *) echo "ERROR: unknown --setup $setup (free, substrate, stress-free or frictionless)" >&2; exit 2 ;;
 esac
-if [ "$setup" = "$default_setup" ]; then name=${name:-layer_n$n}; else name=${name:-layer_n${n}_$setup}; fi
+case $model in
+  sinter) model_vars=(-var model sinter -var growth no); base=layer_n$n ;;
+  combined) model_vars=(-var model combined -var growth no); base=layer_combined ;;
+  combined-growth) model_vars=(-var model combined -var growth yes); base=layer_combined_growth ;;
+  *) echo "ERROR: unknown --model $model (sinter, combined or combined-growth)" >&2; exit 2 ;;
+esac
+if [ "$model" != sinter ] && [ "$n" != 1 ]; then
+  echo "ERROR: --model $model has the viscous law n = 1 (got --n $n)" >&2; exit 2
+fi
+if [ "$setup" = "$default_setup" ]; then name=${name:-$base}; else name=${name:-${base}_$setup}; fi
 python=/usr/bin/python3
 case $lmp in */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac   # the scripts change folder
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -76,18 +95,19 @@ if [ ! -f "$restart" ]; then
   grep "^deposited" log.deposit_$tag
 fi
 [ "$deposit_only" = 1 ] && exit 0
-echo "[layer] sintering n = $n ($setup set-up) for $t_end s on $np rank(s) -> $out/$name.csv (progress: thermo lines)"
+echo "[layer] sintering, $model law, n = $n ($setup set-up) for $t_end s on $np rank(s) -> $out/$name.csv (progress: thermo lines)"
 start=$(date +%s)
 run -in "$here/in.sinter" -log log.$name -var potentials "$top/potentials" -var restart "$restart" \
   -var n "$n" -var t_end "$t_end" -var name "$name" -var tc_scale "$tc" -var dt "$dt" \
-  "${setup_vars[@]}" "$@" |
+  "${setup_vars[@]}" "${model_vars[@]}" "$@" |
   bash "$top/tools/thermo_lines.sh"
 echo "[layer] $name: $(( $(date +%s) - start )) s wall time"
-# Figure 5 from the layer runs present (layer_n*.csv), else from this run; the
-# reference runs of the two set-ups (examples/layer/reference) where not run here
-csvs=$(ls layer_n*.csv 2> /dev/null || echo "$name.csv")
+# Figure 5 from the layer runs present (layer_n*.csv, layer_combined*.csv), else from
+# this run; the reference runs (examples/layer/reference) of the two set-ups and of
+# the other laws where not run here
+csvs=$(ls layer_n*.csv layer_combined*.csv 2> /dev/null || echo "$name.csv")
 refs=()
-for r in layer_n1 layer_n1_substrate; do
+for r in layer_n1 layer_n1_substrate layer_n3 layer_combined layer_combined_growth; do
   [ -f "$r.csv" ] || refs+=(--reference "$here/reference/$r.csv")
 done
 "$python" "$top/tools/plot_layer.py" --out layer.png $csvs "${refs[@]}"
