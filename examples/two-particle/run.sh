@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Run the two-particle example, viscous (n = 1, tau_s = 666 s) and surface
-# (n = 3, tau_s = 110 h) sintering, and check both against the closed form.
+# (n = 3, tau_s = 110 h) sintering, and check both against the closed form; then
+# the pair with radius growth (in.pokluda) against the modified Frenkel curve.
 # usage: run.sh [LMP] [OUTDIR] [PYTHON]   (defaults: build/lmp, examples/two-particle/out)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,4 +18,12 @@ for case in "1 666" "3 396000"; do
   tail -n 4 log.$name | head -n 1
   "$python" "$here/compare.py" $name.dat --n "$1" --tau-s "$2" --png $name.png
 done
-echo "results in $out: two-particle.n1.dat/.png/log (n = 1), two-particle.n3.* (n = 3)"
+# radius growth at constant volume: the modified Frenkel curve (Pokluda), and the
+# control without growth
+for case in "1 yes pokluda" "0 no pokluda_control"; do
+  set -- $case
+  "$lmp" -in "$here/in.pokluda" -log log.$3 -screen none -var growth "$1" -var grow "$2" -var out $3.dat
+  tail -n 4 log.$3 | head -n 1
+done
+"$python" "$here/pokluda.py" pokluda.dat --control pokluda_control.dat --png pokluda.png
+echo "results in $out: two-particle.n1.dat/.png/log (n = 1), two-particle.n3.* (n = 3), pokluda.* (growth)"
