@@ -56,7 +56,7 @@ static constexpr int MAX_CONTACTS = 64;
 
 FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr),
-    anew(nullptr), nmax(0), nforced(0)
+    anew(nullptr), nmax(0), nforced(0), natoms0(0)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sinter/grow requires atom attributes radius and rmass (atom_style sphere)");
@@ -90,6 +90,7 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
 
 void FixSinterGrow::post_constructor()
 {
+  natoms0 = atom->natoms;
   store = dynamic_cast<FixStoreAtom *>(
       modify->add_fix(fmt::format("{} {} STORE/ATOM 1 0 0 1", id_store, group->names[igroup])));
   if (store->restart_reset)
@@ -124,6 +125,12 @@ void FixSinterGrow::init()
 {
   store = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(id_store));
   if (!store) error->all(FLERR, "Fix sinter/grow {} lost its storage fix {}", id, id_store);
+  // a0 is taken when the fix is defined: atoms added later would have none
+  if (atom->natoms > natoms0)
+    error->all(FLERR,
+               "Fix sinter/grow: {} atoms now, {} when the fix was defined: define it after the "
+               "atoms are created (atoms inserted later have no initial radius)",
+               atom->natoms, natoms0);
   if (!force->pair || !force->pair_match("^granular", 0))
     error->all(FLERR, "Fix sinter/grow requires pair_style granular");
 

@@ -64,6 +64,7 @@ class FixSinterGrow : public Fix {
   std::vector<double> cdist, cradius;   // their distances and other radii (-1: wall)
   int nmax;
   bigint nforced;                       // rebuilds forced by growth
+  bigint natoms0;                       // atoms when the fix was defined
   void grow_local();
 };
 

@@ -452,6 +452,8 @@ TEST(Grow, BadInputIsAnError)
            Bad{with({"fix w all wall/gran granular " + law + " zplane -2.9 NULL",
                      "fix g all sinter/grow wall w"}),
                "run 1", "must have the contacts keyword"},
+           Bad{with({"fix g all sinter/grow", "create_atoms 1 single 2 0 0"}), "run 1",
+               "define it after the atoms are created"},
            Bad{{"create_atoms 1 single 0 0 0", "set group all diameter 2", "set group all density 1",
                 "pair_style granular", "pair_coeff * * " + law, "fix g all sinter/grow",
                 "pair_style zero 3", "pair_coeff * *"},
