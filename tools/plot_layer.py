@@ -22,6 +22,12 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import frenkel  # noqa: E402
 
 
+# the runs of examples/layer/run.sh by name: the laws of Figure 5
+LABELS = {"layer_n1": "n = 1 (tau_s = 666 s)", "layer_n3": "n = 3 (tau_s = 110 h)",
+          "layer_combined": "combined: n = 1 and n_a = 3 at once",
+          "layer_combined_growth": "combined, radii growing"}
+
+
 def read_csv(path):
     data = np.genfromtxt(path, delimiter=",", names=True)
     return np.atleast_1d(data)
@@ -57,7 +63,8 @@ def main(argv=None):
     for path, ref in runs:
         d = read_csv(path)
         t = d["t_s"]
-        label = os.path.splitext(os.path.basename(path))[0] + (" (reference)" if ref else "")
+        name = os.path.splitext(os.path.basename(path))[0]
+        label = LABELS.get(name, name) + (" (reference)" if ref else "")
         t_max = max(t_max, t[-1])
         style = dict(ls="--", lw=1) if ref else dict(marker="o", ms=3)
         x = d["x_over_rp"]
