@@ -320,13 +320,16 @@ inline double GranSubModNormalSinter::elastoplastic_force(double delta, double r
 }
 
 /* ----------------------------------------------------------------------
-   paper eq. 4 in u = (delta_p / r_p)^n:  du/dt = (f_ep / f_a) / tau_s = f_ep rate,
-   exact over a step of constant force, regular at delta_p = 0 for any n
+   paper eq. 4 in u = (delta_p / r_p)^e:  du/dt = (f_ep / f_a) / tau = f_ep rate,
+   exact over a step of constant force, regular at delta_p = 0 for any e; the
+   sintering law has e = n, the adhesion-driven law of the combined variants
+   e = n_a (inv_e = 1 / e, phi_e = phi^e: the fully sintered u)
 ------------------------------------------------------------------------- */
 
 template <int NS>
 inline double GranSubModNormalSinter::sinter_step(double delta_p, double rp, double inv_rp,
-                                                  double fep, double rate, double dt) const
+                                                  double fep, double rate, double dt, double e,
+                                                  double inv_e, double phi_e) const
 {
   const double x = delta_p * inv_rp;
   double u;
@@ -337,14 +340,14 @@ inline double GranSubModNormalSinter::sinter_step(double delta_p, double rp, dou
   else if (NS == 3)
     u = x * x * x;
   else
-    u = pow(x, n);
+    u = pow(x, e);
   u += dt * fep * rate;
   if (u <= 0.0) return 0.0;
-  if (u >= phin) return phi * rp;
+  if (u >= phi_e) return phi * rp;
   if (NS == 1) return rp * u;
   if (NS == 2) return rp * sqrt(u);
   if (NS == 3) return rp * cbrt(u);
-  return rp * pow(u, invn);
+  return rp * pow(u, inv_e);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -393,11 +396,16 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
       if (tau_s > 0.0) {
         double rate = inv_fa_tau * shift / size2;
         if (pokluda) rate *= pokluda_factor(delta_p * inv_rp);
-        delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, rate, gm->dt);
+        delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, rate, gm->dt, n, invn, phin);
       }
       // the adhesion-driven law of the combined variants, the two laws split over the step
-      if (inv_fa_tau_a > 0.0)
-        delta_p = adhesion_step(delta_p, rp, inv_rp, Fep, inv_fa_tau_a * shift / size2, gm->dt);
+      // (n_a = 3, the paper's surface law, with the arithmetic of sinter's n = 3)
+      if (inv_fa_tau_a > 0.0) {
+        const double rate_a = inv_fa_tau_a * shift / size2;
+        delta_p = (n_a == 3.0)
+            ? sinter_step<3>(delta_p, rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, phin_a)
+            : sinter_step<0>(delta_p, rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, phin_a);
+      }
       Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
     }
     history[0] = wall ? 0.5 * delta_p : delta_p;

@@ -75,8 +75,6 @@ namespace Granular_NS {
     double tau_a, n_a, invn_a, phin_a, inv_fa_tau_a;
     int pokluda;
     void read_combined_law(int index);
-    double adhesion_step(double delta_p, double rp, double inv_rp, double fep, double rate,
-                         double dt) const;
     // Pokluda's neck rate over Frenkel's at the plastic overlap x = delta_p / r_p
     static double pokluda_factor(double x);
     template <int PSI, int NS> double contact_force_t();
@@ -86,10 +84,10 @@ namespace Granular_NS {
     template <int PSI>
     double elastoplastic_force(double delta, double rp, double inv_rp, double &delta_p) const;
     // one sintering step of length dt at elasto-plastic force fep (paper eq. 4), with
-    // rate = 1/(f_a tau_s)
+    // rate = 1/(f_a tau) and exponent e (NS: the compiled case of e, 0: any)
     template <int NS>
     double sinter_step(double delta_p, double rp, double inv_rp, double fep, double rate,
-                       double dt) const;
+                       double dt, double e, double inv_e, double phi_e) const;
     // k(delta_p) of x = delta_p / r_p
     template <int PSI> double stiffness(double x) const;
     double loading_plastic_overlap(double delta, double dpc) const;

@@ -67,24 +67,6 @@ void GranSubModNormalSinter::read_combined_law(int index)
 }
 
 /* ----------------------------------------------------------------------
-   the adhesion-driven law over one step in u_a = (delta_p / r_p)^n_a:
-   du_a/dt = f_ep rate, rate = 1 / (f_a tau_a); exact for constant force,
-   regular at delta_p = 0, within [0, phi r_p]
-------------------------------------------------------------------------- */
-
-double GranSubModNormalSinter::adhesion_step(double delta_p, double rp, double inv_rp, double fep,
-                                             double rate, double dt) const
-{
-  // n_a = 3 (the paper's surface law) as sinter computes it: the same arithmetic
-  const double x = delta_p * inv_rp;
-  const bool cube = (n_a == 3.0);
-  const double u = (cube ? x * x * x : pow(x, n_a)) + dt * fep * rate;
-  if (u <= 0.0) return 0.0;
-  if (u >= phin_a) return phi * rp;
-  return rp * (cube ? cbrt(u) : pow(u, invn_a));
-}
-
-/* ----------------------------------------------------------------------
    Pokluda, Bellehumeur, Vlachopoulos, AIChE J. 43 (1997) 3253: two equal
    spheres whose radius a grows at constant volume, a = a0 (4 / ((1 + c)^2
    (2 - c)))^(1/3), with the neck angle theta, c = cos theta, grow it as
