@@ -33,12 +33,10 @@
 #include "fix_store_atom.h"
 #include "force.h"
 #include "group.h"
-#include "math_const.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair.h"
 #include "update.h"
 
 #include <cfloat>
@@ -56,7 +54,7 @@ static constexpr int MAX_CONTACTS = 64;
 
 FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr),
-    anew(nullptr), nmax(0), nforced(0), natoms0(0)
+    nmax(0), nforced(0), natoms0(0)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sinter/grow requires atom attributes radius and rmass (atom_style sphere)");
@@ -109,7 +107,6 @@ FixSinterGrow::~FixSinterGrow()
   if (modify->nfix) modify->delete_fix(id_store);
   memory->destroy(xbuild);
   memory->destroy(rbuild);
-  memory->destroy(anew);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -171,10 +168,8 @@ void FixSinterGrow::grow_local()
     nmax = atom->nmax;
     memory->destroy(xbuild);
     memory->destroy(rbuild);
-    memory->destroy(anew);
     memory->create(xbuild, nmax, 3, "sinter/grow:xbuild");
     memory->create(rbuild, nmax, "sinter/grow:rbuild");
-    memory->create(anew, nmax, "sinter/grow:anew");
     ncontact.resize(nmax);
     cdist.resize((size_t) nmax * MAX_CONTACTS);
     cradius.resize((size_t) nmax * MAX_CONTACTS);
@@ -189,8 +184,16 @@ void FixSinterGrow::grow_local()
 void FixSinterGrow::setup_pre_force(int)
 {
   grow_local();
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) {
+  record_build();
+}
+
+/* ----------------------------------------------------------------------
+   positions and radii at the last neighbour build (atoms migrate only then)
+------------------------------------------------------------------------- */
+
+void FixSinterGrow::record_build()
+{
+  for (int i = 0; i < atom->nlocal; i++) {
     for (int k = 0; k < 3; k++) xbuild[i][k] = atom->x[i][k];
     rbuild[i] = atom->radius[i];
   }
@@ -269,12 +272,7 @@ void FixSinterGrow::pre_force(int)
   const int nlocal = atom->nlocal;
   const double *a0 = store->vstore;
 
-  // the reference of the skin check after each rebuild (atoms migrate only then)
-  if (neighbor->ago == 0)
-    for (int i = 0; i < nlocal; i++) {
-      for (int k = 0; k < 3; k++) xbuild[i][k] = x[i][k];
-      rbuild[i] = radius[i];
-    }
+  if (neighbor->ago == 0) record_build();    // the reference of the skin check
 
   // the contacts of each owned atom of the group: centre distance and the other radius
   // (-1: a wall plane); a pair of owned atoms is listed once, for both
@@ -310,22 +308,22 @@ void FixSinterGrow::pre_force(int)
       if (r < radius[i]) add(i, r, -1.0);
     }
 
+  // the contacts hold the neighbours' radii of the last step (a Jacobi sweep), so each
+  // radius can be replaced as it is solved
   for (int i = 0; i < nlocal; i++) {
-    anew[i] = radius[i];
     if (!(mask[i] & groupbit)) continue;
     const int k = i * MAX_CONTACTS;
-    anew[i] = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k]);
+    radius[i] = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k]);
     // pair granular sets the neighbour cutoff (bins, stencils, ghosts) from the radii
     // at the start of a run: a contact of two grown spheres lies within it while
     // 2 a <= cutneighmax, i.e. while the growth in a run stays below half the skin
-    if (2.0 * anew[i] > neighbor->cutneighmax)
+    if (2.0 * radius[i] > neighbor->cutneighmax)
       error->one(FLERR,
                  "Fix sinter/grow: atom {} grew to radius {:.6g} ({:.6g} a0), beyond half the "
                  "neighbour cutoff {:.6g} of this run: use a larger skin (neighbor command) or "
                  "shorter runs",
-                 atom->tag[i], anew[i], anew[i] / a0[i], neighbor->cutneighmax);
+                 atom->tag[i], radius[i], radius[i] / a0[i], neighbor->cutneighmax);
   }
-  for (int i = 0; i < nlocal; i++) radius[i] = anew[i];
   comm->forward_comm(this);
 }
 
@@ -378,5 +376,5 @@ double FixSinterGrow::compute_vector(int n)
 
 double FixSinterGrow::memory_usage()
 {
-  return (double) nmax * (5 + 2 * MAX_CONTACTS) * sizeof(double) + nmax * sizeof(int);
+  return (double) nmax * (4 + 2 * MAX_CONTACTS) * sizeof(double) + nmax * sizeof(int);
 }

@@ -59,13 +59,14 @@ class FixSinterGrow : public Fix {
   std::vector<std::string> wall_ids;    // fix wall/gran (with contacts) of the walls
   std::vector<class Fix *> walls;
   class NeighList *list;
-  double **xbuild, *rbuild, *anew;      // positions and radii at the last build, new radii
+  double **xbuild, *rbuild;             // positions and radii at the last build
   std::vector<int> ncontact;            // contacts of each owned atom
   std::vector<double> cdist, cradius;   // their distances and other radii (-1: wall)
   int nmax;
   bigint nforced;                       // rebuilds forced by growth
   bigint natoms0;                       // atoms when the fix was defined
   void grow_local();
+  void record_build();
 };
 
 }    // namespace LAMMPS_NS
