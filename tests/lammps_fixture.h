@@ -192,6 +192,46 @@ inline Packing packing(const std::string &newton, const std::string &procs, int 
   return p;
 }
 
+// Two spheres of radii r1, r2 at rest, centres d0 apart along x (closed box, density
+// 1, time step 0.005), with the pair law `words`; temperature: sinter/wlf's per-atom
+// temperature (heat none, fix heat/flow); extra: commands after the set-up (e.g. a
+// fix). Samples every t_end / nsamples: time, delta_p of the contact, positions, radii.
+struct PairSample {
+  double t, dp;
+  std::vector<double> x, radius;
+};
+
+inline std::vector<PairSample> free_pair_run(double r1, double r2, double d0,
+                                             const std::string &words, double t_end,
+                                             int nsamples, const std::string &temperature = "",
+                                             const std::vector<std::string> &extra = {})
+{
+  const double dt = 0.005;
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(d0) + " 0 0",
+        "set atom 1 diameter " + num(2 * r1), "set atom 2 diameter " + num(2 * r2),
+        "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular"});
+  if (!temperature.empty())
+    cmds(lmp, {TEMPERATURE_PROPERTY, "set group all temperature " + temperature});
+  cmds(lmp, {"pair_coeff * * " + words + (temperature.empty() ? "" : " heat none"),
+             "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep " + num(dt),
+             "compute pl all pair/local p13", "compute pr all reduce max c_pl inputs local",
+             "thermo_style custom step c_pr", "thermo 1000000000"});
+  cmds(lmp, extra);
+  if (!temperature.empty()) cmd(lmp, "fix heat all heat/flow constant 1");
+  std::vector<PairSample> out;
+  const long chunk = std::lround(t_end / dt) / nsamples;
+  for (int k = 1; k <= nsamples; k++) {
+    cmd(lmp, "run " + std::to_string(chunk) + " post no");
+    out.push_back({eval(lmp, "time"), eval(lmp, "c_pr"), gather(lmp, "x", 3),
+                   gather(lmp, "radius", 1)});
+  }
+  delete lmp;
+  return out;
+}
+
 // the packing with sinter/combined (tau_s n tau_a n_a growth = "20 1 30 3 1": viscous
 // and adhesion-driven laws, Pokluda's rate) and fix sinter/grow on pairs and the base
 // wall (whose fix gets the contacts keyword the growth reads)

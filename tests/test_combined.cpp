@@ -56,27 +56,12 @@ struct Sample {
 std::vector<Sample> pair_run(const std::string &words, double t_end, int nsamples,
                              bool grow = false, const std::string &temperature = "")
 {
-  auto *lmp = open_lammps();
-  cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(2.0 - FA / K1) + " 0 0",
-             "set group all diameter 2.0", "set group all density 1.0", "velocity all set 0 0 0",
-             "pair_style granular"});
-  if (!temperature.empty())
-    cmds(lmp, {TEMPERATURE_PROPERTY, "set group all temperature " + temperature});
-  cmds(lmp, {"pair_coeff * * " + words + (temperature.empty() ? "" : " heat none"),
-             "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep " + num(DT),
-             "compute pl all pair/local p13", "compute pr all reduce max c_pl inputs local",
-             "thermo_style custom step c_pr", "thermo 1000000000"});
-  if (grow) cmd(lmp, "fix grow all sinter/grow");
-  if (!temperature.empty()) cmd(lmp, "fix heat all heat/flow constant 1");
+  std::vector<std::string> extra;
+  if (grow) extra.push_back("fix grow all sinter/grow");
   std::vector<Sample> out;
-  const long chunk = std::lround(t_end / DT) / nsamples;
-  for (int k = 1; k <= nsamples; k++) {
-    cmd(lmp, "run " + std::to_string(chunk) + " post no");
-    const auto r = gather(lmp, "radius", 1);
-    out.push_back({eval(lmp, "time"), eval(lmp, "c_pr"), r[0], gather(lmp, "x", 3)});
-  }
-  delete lmp;
+  for (const auto &s :
+       free_pair_run(1.0, 1.0, 2.0 - FA / K1, words, t_end, nsamples, temperature, extra))
+    out.push_back({s.t, s.dp, s.radius[0], s.x});
   return out;
 }
 

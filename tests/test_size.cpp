@@ -50,28 +50,9 @@ struct Run {
 std::vector<Run> pair_run(double r1, double r2, const std::string &words, double fa_c, double t_end,
                           int nsamples, const std::string &extra = "")
 {
-  auto *lmp = open_lammps();
-  cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
-  const double d0 = r1 + r2 - fa_c / K1;
-  cmds(lmp,
-       {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(d0) + " 0 0",
-        "set atom 1 diameter " + num(2 * r1), "set atom 2 diameter " + num(2 * r2),
-        "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular"});
-  if (!extra.empty()) cmds(lmp, {TEMPERATURE_PROPERTY, "set group all temperature " + extra});
-  cmds(lmp,
-       {"pair_coeff * * " + words + (extra.empty() ? "" : " heat none"), "neighbor 0.5 bin",
-        "fix 1 all nve/sphere", "timestep 0.005", "compute pl all pair/local p13 p14",
-        "compute pr all reduce max c_pl[1] c_pl[2] inputs local",
-        "thermo_style custom step c_pr[1]", "thermo 1000000000"});
-  if (!extra.empty()) cmd(lmp, "fix heat all heat/flow constant 1");
   std::vector<Run> out;
-  const long chunk = std::lround(t_end / 0.005) / nsamples;
-  for (int k = 1; k <= nsamples; k++) {
-    cmd(lmp, "run " + std::to_string(chunk) + " post no");
-    const auto x = gather(lmp, "x", 3);
-    out.push_back({eval(lmp, "time"), eval(lmp, "c_pr[1]"), r1 + r2 - (x[3] - x[0]), x});
-  }
-  delete lmp;
+  for (const auto &s : free_pair_run(r1, r2, r1 + r2 - fa_c / K1, words, t_end, nsamples, extra))
+    out.push_back({s.t, s.dp, r1 + r2 - (s.x[3] - s.x[0]), s.x});
   return out;
 }
 
