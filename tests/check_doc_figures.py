@@ -1,0 +1,307 @@
+#!/usr/bin/env python3
+"""Every figure the READMEs and doc pages state from a reference run, recomputed
+from the file it comes from (ctest doc_figures).
+
+usage: check_doc_figures.py [TOP]    (TOP: the project's top folder; default: ..)
+
+A claim is (doc file, the statement as the doc writes it, one function per figure).
+In the statement each figure is written in double brackets, [[3.5]]: the statement
+without the brackets must occur in the doc verbatim (up to line breaks and
+indentation, so an edited sentence fails), and each function, evaluated on the
+reference file, must give the figure when rounded as the doc writes it (3.5: one
+decimal; 3.4e8: two significant digits; 5133: an integer; a sign when the doc writes
+one). Nothing is hard-coded but the statement: every value comes from a CSV file or
+a LAMMPS log of the repository.
+
+To cover another doc, add its claims to CLAIMS (one block per file, the helpers
+below read CSV files, LAMMPS logs and benchmark tables).
+"""
+import csv
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+TOP = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else
+                      os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+
+# ---- readers ----------------------------------------------------------------------
+
+_cache = {}
+
+
+def path(rel):
+    return os.path.join(TOP, rel)
+
+
+def table(rel):
+    """rows of a CSV file (comment lines '#' skipped) as dicts of strings"""
+    if rel not in _cache:
+        with open(path(rel), newline="") as f:
+            lines = [line for line in f if not line.startswith("#") and line.strip()]
+        _cache[rel] = list(csv.DictReader(lines))
+    return _cache[rel]
+
+
+def num(s):
+    return float(s) if s not in ("", "nan") else math.nan
+
+
+def column(rel, name):
+    return [num(r[name]) for r in table(rel)]
+
+
+def row(rel, **match):
+    """the one row whose columns equal the given values (compared as numbers where
+    both are numbers)"""
+    def same(a, b):
+        try:
+            return float(a) == float(b)
+        except ValueError:
+            return a == b
+    rows = [r for r in table(rel) if all(same(r[k], str(v)) for k, v in match.items())]
+    if len(rows) != 1:
+        raise LookupError(f"{rel}: {len(rows)} rows match {match}")
+    return rows[0]
+
+
+def value(rel, name, **match):
+    return num(row(rel, **match)[name])
+
+
+def comment(rel, pattern):
+    """a number from the comment lines of a CSV file: group 1 of the regex"""
+    with open(path(rel)) as f:
+        for line in f:
+            if line.startswith("#"):
+                m = re.search(pattern, line)
+                if m:
+                    return float(m.group(1))
+    raise LookupError(f"{rel}: no comment matches {pattern!r}")
+
+
+def loop_times(rel):
+    """the 'Loop time of T on P procs for N steps' lines of a LAMMPS log: [(T, P, N)]"""
+    out = []
+    with open(path(rel)) as f:
+        for line in f:
+            m = re.match(r"Loop time of (\S+) on (\d+) procs for (\d+) steps", line)
+            if m:
+                out.append((float(m.group(1)), int(m.group(2)), int(m.group(3))))
+    if not out:
+        raise LookupError(f"{rel}: no 'Loop time of' line")
+    return out
+
+
+def loop_time(rel):
+    """the total loop time of a log (s)"""
+    return sum(t for t, _, _ in loop_times(rel))
+
+
+def log_count(rel, label, index=-1):
+    """an integer LAMMPS prints as 'LABEL = N' (e.g. 'Neighbor list builds')"""
+    vals = []
+    with open(path(rel)) as f:
+        for line in f:
+            m = re.match(re.escape(label) + r"\s*=\s*(\d+)", line)
+            if m:
+                vals.append(int(m.group(1)))
+    return vals[index]
+
+
+def bench(rel, quantity):
+    """a figure of a benchmark table (bench/reference/*.csv)"""
+    return value(rel, "value", quantity=quantity)
+
+
+def bench_median(rel, quantity):
+    """the 'median of paired runs X' (or 'median X') of a benchmark row's note"""
+    note = row(rel, quantity=quantity)["note"]
+    m = re.search(r"median(?: of paired runs)? ([0-9.]+)", note)
+    return float(m.group(1))
+
+
+def at(rel, t, name, tcol="t_s"):
+    """column NAME of a time series at time t, interpolated linearly between its
+    samples as tools/plot_layer.py and tools/analyze_contacts.py do"""
+    return float(np.interp(t, column(rel, tcol), column(rel, name)))
+
+
+def frenkel(t, tau=666.0):
+    return math.sqrt(t / tau)
+
+
+# ---- files -----------------------------------------------------------------------
+
+LAYER = "examples/layer/reference/"
+N1 = LAYER + "layer_n1.csv"
+N1_SUB = LAYER + "layer_n1_substrate.csv"
+N3 = LAYER + "layer_n3.csv"
+COMB = LAYER + "layer_combined.csv"
+GROW = LAYER + "layer_combined_growth.csv"
+CONTROLS = LAYER + "controls.csv"
+LOG_N1 = "examples/layer/log.15Dec26.layer_n1.g++.2"
+LOG_COMB = "examples/layer/log.15Dec26.layer_combined.g++.2"
+LOG_GROW = "examples/layer/log.15Dec26.layer_combined_growth.g++.2"
+LOG_TWO = "examples/two-particle/log.15Dec26.two-particle.n1.g++.1"
+LOG_POKLUDA = "examples/two-particle/log.15Dec26.pokluda.g++.1"
+INDENT = "examples/indentation/reference/indentation.csv"
+LOG_INDENT = "examples/indentation/log.15Dec26.indent_ts60.g++.2"
+HEAT = "examples/heating/reference/"
+SERIES = HEAT + "series.csv"
+LOG_HEAT = "examples/heating/log.15Dec26.heating_T100.g++.1"
+SIZE = "examples/size/reference/size.csv"
+SPLIT = "examples/size/reference/split.csv"
+LOG_SIZE = "examples/size/log.15Dec26.size_r1.5_T110.g++.1"
+BENCH = "bench/reference/bench_15Dec26.csv"
+BENCH_C = "bench/reference/bench_15Dec26_combined.csv"
+
+
+def lag(rel, t):
+    """how far the mean neck of a layer run lies behind Frenkel at t (%)"""
+    return 100.0 * (1.0 - at(rel, t, "x_over_rp") / frenkel(t))
+
+
+def over_frenkel(rel, t):
+    return at(rel, t, "x_over_rp") / frenkel(t)
+
+
+def thickness_change(rel, t):
+    """change of the layer's thickness since t = 0 (%)"""
+    return 100.0 * (at(rel, t, "thickness_m") / at(rel, 0, "thickness_m") - 1.0)
+
+
+def minutes(seconds):
+    return seconds / 60.0
+
+
+# ---- the claims ---------------------------------------------------------------------
+
+CLAIMS = []
+
+
+def claims(doc, *items):
+    for text, *figures in items:
+        CLAIMS.append((doc, text, figures))
+
+
+claims(
+    "README.md",
+    ("The 180 s of sintering (900 000 steps) take [[7.5]] minutes of loop time on 2 ranks",
+     lambda: minutes(loop_time(LOG_N1))),
+    ("its mean neck radius is within [[3.5]] % of Frenkel's law at 20 s and [[4.7]] % at 60 s",
+     lambda: lag(N1, 20), lambda: lag(N1, 60)),
+    ("| `bash examples/two-particle/run.sh` | [[2.0]] s (n = 1) and [[2.6]] s (growth) per run",
+     lambda: loop_time(LOG_TWO), lambda: loop_time(LOG_POKLUDA)),
+    ("| `bash examples/layer/run.sh` | [[7.5]] min |", lambda: minutes(loop_time(LOG_N1))),
+    ("| `bash examples/layer/run.sh --model combined` (`combined-growth`) | [[8.8]] min ([[12.8]] min) |",
+     lambda: minutes(loop_time(LOG_COMB)), lambda: minutes(loop_time(LOG_GROW))),
+    ("| `bash examples/indentation/run.sh` | [[1.5]] min per indentation",
+     lambda: minutes(loop_time(LOG_INDENT))),
+    ("| `bash examples/heating/run.sh`, `series.sh` | [[36]] min for the 100 °C case on one rank |",
+     lambda: minutes(loop_time(LOG_HEAT))),
+    ("| `bash examples/size/run.sh` | [[2.4]] min per heating case",
+     lambda: minutes(loop_time(LOG_SIZE))),
+    ("The combined model is [[1.61]] times Frenkel at 10 s and [[0.98]] of it at 120 s",
+     lambda: over_frenkel(COMB, 10), lambda: over_frenkel(COMB, 120)),
+    ("E_red(180 s) / E_red(20 s) is [[1.69]] at the centre of the cooled layer",
+     lambda: value(INDENT, "E_red_over_ref", t_s_s=180)),
+    ("The layer thins by at most [[11.1]] %",
+     lambda: -min(column(SERIES, "thickness_change_pct"))),
+    ("at 110 °C, E_red is [[446]]–[[493]] MPa for r = 0.25–0.75 µm and [[341]] and [[250]] MPa "
+     "for 1.5 and 2 µm",
+     lambda: min(value(SIZE, "E_red_MPa", r_um=r, T_C=110) for r in (0.25, 0.5, 0.75)),
+     lambda: max(value(SIZE, "E_red_MPa", r_um=r, T_C=110) for r in (0.25, 0.5, 0.75)),
+     lambda: value(SIZE, "E_red_MPa", r_um=1.5, T_C=110),
+     lambda: value(SIZE, "E_red_MPa", r_um=2, T_C=110)),
+    ("`sinter` takes [[0.91]] times the Pair time of LAMMPS's `hooke` (instructions: [[1.14]])",
+     lambda: bench(BENCH, "ratio sinter / hooke (pair granular)"),
+     lambda: bench(BENCH, "instructions in Pair, sinter / hooke (callgrind)")),
+)
+
+
+# ---- the check ----------------------------------------------------------------------
+
+NUMBER = re.compile(r"^([+\-−]?)(\d[\d  ]*)(?:\.(\d+))?(?:e([+\-−]?\d+))?$")
+
+
+def render(stated, x):
+    """x written as the doc writes STATED: the same decimals (or significant digits
+    of a mantissa), a sign only where STATED has one, digit groups where it has them"""
+    m = NUMBER.match(stated)
+    if not m:
+        raise ValueError(f"not a number as docs write them: {stated!r}")
+    sign, whole, frac, exp = m.groups()
+    decimals = len(frac) if frac else 0
+    if exp is not None:
+        s = f"{x:.{decimals}e}"
+        mant, e = s.split("e")
+        s = f"{mant}e{int(e)}"
+    else:
+        s = f"{x:.{decimals}f}"
+    if s.startswith("-") and float(s) == 0.0:
+        s = s[1:]
+    if sign:
+        if not s.startswith("-"):
+            s = "+" + s
+        if sign == "−":
+            s = "−" + s[1:] if s[0] == "-" else s
+    grouping = next((c for c in whole if c in "  "), None)
+    if grouping:
+        head, _, tail = s.partition(".")
+        lead = head[0] if head[0] in "+-−" else ""
+        digits = head[len(lead):]
+        groups = []
+        while len(digits) > 3:
+            groups.insert(0, digits[-3:])
+            digits = digits[:-3]
+        groups.insert(0, digits)
+        s = lead + grouping.join(groups) + ("." + tail if tail else "")
+    return s
+
+
+def flat(text):
+    return re.sub(r"\s+", " ", text).strip()
+
+
+def main():
+    docs = {}
+    failures = 0
+    per_doc = {}
+    for doc, text, figures in CLAIMS:
+        per_doc[doc] = per_doc.get(doc, 0) + 1
+        if doc not in docs:
+            with open(path(doc), encoding="utf-8") as f:
+                docs[doc] = flat(f.read())
+        stated = re.findall(r"\[\[(.*?)\]\]", text)
+        plain = flat(re.sub(r"\[\[(.*?)\]\]", r"\1", text))
+        problems = []
+        if len(stated) != len(figures):
+            problems.append(f"{len(stated)} figures marked, {len(figures)} functions")
+        if plain not in docs[doc]:
+            problems.append("statement not found verbatim in the doc")
+        for s, fn in zip(stated, figures):
+            try:
+                x = fn()
+                got = render(s, x)
+            except Exception as e:    # a missing file or column is a failure, not a crash
+                problems.append(f"{s}: {type(e).__name__}: {e}")
+                continue
+            if got != s:
+                problems.append(f"stated {s}, the reference gives {got} ({x:.6g})")
+        if problems:
+            failures += 1
+            print(f"FAIL {doc}: \"{plain}\"")
+            for p in problems:
+                print(f"     {p}")
+    for doc, n in per_doc.items():
+        print(f"{doc}: {n} claims")
+    print(f"{len(CLAIMS)} claims, {failures} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
