@@ -101,6 +101,11 @@ def loop_time(rel):
     return sum(t for t, _, _ in loop_times(rel))
 
 
+def steps(rel):
+    """the number of steps of a log's runs"""
+    return sum(n for _, _, n in loop_times(rel))
+
+
 def log_count(rel, label, index=-1):
     """an integer LAMMPS prints as 'LABEL = N' (e.g. 'Neighbor list builds')"""
     vals = []
@@ -190,8 +195,8 @@ def claims(doc, *items):
 
 claims(
     "README.md",
-    ("The 180 s of sintering (900 000 steps) take [[7.5]] minutes of loop time on 2 ranks",
-     lambda: minutes(loop_time(LOG_N1))),
+    ("The 180 s of sintering ([[900 000]] steps) take [[7.5]] minutes of loop time on 2 ranks",
+     lambda: steps(LOG_N1), lambda: minutes(loop_time(LOG_N1))),
     ("its mean neck radius is within [[3.5]] % of Frenkel's law at 20 s and [[4.7]] % at 60 s",
      lambda: lag(N1, 20), lambda: lag(N1, 60)),
     ("| `bash examples/two-particle/run.sh` | [[2.0]] s (n = 1) and [[2.6]] s (growth) per run",
@@ -220,6 +225,12 @@ claims(
     ("`sinter` takes [[0.91]] times the Pair time of LAMMPS's `hooke` (instructions: [[1.14]])",
      lambda: bench(BENCH, "ratio sinter / hooke (pair granular)"),
      lambda: bench(BENCH, "instructions in Pair, sinter / hooke (callgrind)")),
+)
+
+claims(
+    "doc/Howto_sinter.rst",
+    ("``examples/layer`` uses 0.3 µm: [[86]] neighbor-list builds in its [[900 000]] steps.",
+     lambda: log_count(LOG_N1, "Neighbor list builds"), lambda: steps(LOG_N1)),
 )
 
 
