@@ -129,6 +129,11 @@ def bench_median(rel, quantity):
     return float(m.group(1))
 
 
+def comment_of(rel, quantity, pattern):
+    """a number in the note of a benchmark row: group 1 of the regex"""
+    return float(re.search(pattern, row(rel, quantity=quantity)["note"]).group(1))
+
+
 def at(rel, t, name, tcol="t_s"):
     """column NAME of a time series at time t, interpolated linearly between its
     samples as tools/plot_layer.py and tools/analyze_contacts.py do"""
@@ -230,6 +235,77 @@ claims(
 claims(
     "doc/Howto_sinter.rst",
     ("``examples/layer`` uses 0.3 µm: [[86]] neighbor-list builds in its [[900 000]] steps.",
+     lambda: log_count(LOG_N1, "Neighbor list builds"), lambda: steps(LOG_N1)),
+)
+
+
+B = BENCH
+BC = BENCH_C
+SP = "speed-up 2 ranks / 1 rank, {}, frozen packing"
+claims(
+    "bench/README.md",
+    ("| Pair time sinter / hooke (`pair_style granular`, same k, damping, tangential) | **[[0.91]]** "
+     "(0.91–1.05); median of paired runs [[1.04]] (1.03–1.08) | ≤ 1.10 |",
+     lambda: bench(B, "ratio sinter / hooke (pair granular)"),
+     lambda: bench_median(B, "ratio sinter / hooke (pair granular)")),
+    ("| instructions in Pair, sinter / hooke (callgrind) | [[1.14]] | |",
+     lambda: bench(B, "instructions in Pair, sinter / hooke (callgrind)")),
+    ("| Pair time sinter / `gran/hooke/history` | [[1.91]] (1.91–2.06; instructions [[1.88]]) | |",
+     lambda: bench(B, "ratio sinter / gran/hooke/history"),
+     lambda: bench(B, "instructions in Pair, sinter / gran/hooke/history")),
+    ("| speed-up 2 ranks / 1 rank on the frozen packing: sinter / hooke / classic | "
+     "[[1.48]] / [[1.76]] / [[1.48]] (",
+     lambda: bench(B, SP.format("sinter")), lambda: bench(B, SP.format("hooke")),
+     lambda: bench(B, SP.format("classic"))),
+    ("| atom-steps/s, 2178 particles, 1 rank | [[3.56e6]] (",
+     lambda: bench(B, "atom-steps/s, 2178 particles, 1 rank")),
+    ("| atom-steps/s, 2178 particles, 2 ranks | [[6.67e6]] (",
+     lambda: bench(B, "atom-steps/s, 2178 particles, 2 ranks")),
+    ("| speed-up 2 ranks / 1 rank, 2178 particles | **[[1.87]]** (1.66–1.87); median of paired runs "
+     "[[1.87]] (", lambda: bench(B, "speed-up 2 ranks / 1 rank"),
+     lambda: bench_median(B, "speed-up 2 ranks / 1 rank")),
+    ("| two independent 1-rank runs at once / one run (the machine's two cores) | [[1.98]] (",
+     lambda: bench(B, "two 1-rank runs at once: throughput / one run")),
+    ("| LAMMPS's communication per step on 2 ranks (no forces) | [[24.8]] µs (22.2–24.9), [[7.6]] % of a "
+     "2-rank step |", lambda: bench(B, "LAMMPS communication per step on 2 ranks"),
+     lambda: comment_of(B, "LAMMPS communication per step on 2 ranks", r"([0-9.]+)% of a 2-rank step")),
+    ("| expected speed-up from the two lines above | [[1.84]] (",
+     lambda: bench(B, "expected: T1 / (T1 / throughput + communication)")),
+    ("| weak scaling: 2178 on 1 rank vs 4356 on 2 (time per step) | [[0.81]] (",
+     lambda: bench(B, "weak scaling: time/step 2178 on 1 rank / 4356 on 2")),
+    ("| cost per atom-step on 2 ranks: 2178 / 8712 / 34 848 particles | [[0.30]] / [[0.38]] / [[0.38]] "
+     "core-µs (", *[(lambda n=n: bench(B, f"core-us per atom-step, {n} particles, 2 ranks"))
+                    for n in (2178, 8712, 34848)]),
+    ("**[[322]] s** loop time (322–500 s; estimate from 20 000 steps: [[294]] s)",
+     lambda: bench(B, "measured loop time (2 ranks)"),
+     lambda: bench(B, "estimated from 2. (2 ranks)")),
+    ("took [[450]] s of loop time for the same 180 s on 2 ranks",
+     lambda: loop_time(LOG_N1)),
+    ("the same invocation gave sinter / hooke [[0.91]], sinter/wlf / sinter [[1.07]], the 2-rank speed-up "
+     "[[1.95]] and [[0.27]] / [[0.33]] / [[0.39]] core-µs per atom-step",
+     lambda: bench(BC, "ratio sinter / hooke (pair granular)"),
+     lambda: bench(BC, "ratio sinter/wlf / sinter (uniform temperature, heat none)"),
+     lambda: bench(BC, "speed-up 2 ranks / 1 rank"),
+     *[(lambda n=n: bench(BC, f"core-us per atom-step, {n} particles, 2 ranks"))
+       for n in (2178, 8712, 34848)]),
+    ("measured separately (see the note); [[1.07]] in the table of the combined model below",
+     lambda: bench(BC, "ratio sinter/wlf / sinter (uniform temperature, heat none)")),
+    ("| Pair time `sinter/combined` / `sinter` | [[1.50]]; [[1.35]] |",
+     lambda: bench(BC, "ratio sinter/combined / sinter (Pair)"),
+     lambda: bench_median(BC, "ratio sinter/combined / sinter (Pair)")),
+    ("| `fix sinter/grow`: its Modify time / the Pair time of `sinter/combined` | [[0.16]]; [[0.27]] (median) |",
+     lambda: bench(BC, "fix sinter/grow: Modify time / Pair time of sinter/combined"),
+     lambda: bench_median(BC, "fix sinter/grow: Modify time / Pair time of sinter/combined")),
+    ("| loop time, `sinter/combined` growth 1 + `fix sinter/grow` / `sinter/combined` | [[1.34]]; [[1.41]] |",
+     lambda: bench(BC, "loop time ratio sinter/combined + sinter/grow / sinter/combined"),
+     lambda: bench_median(BC, "loop time ratio sinter/combined + sinter/grow / sinter/combined")),
+    ("| speed-up 2 ranks / 1 rank on the frozen packing: combined / with growth / sinter | "
+     "[[1.65]] / [[1.54]] / [[1.38]]; [[1.71]] / [[1.69]] / [[1.65]] |",
+     *[(lambda m=m: bench(BC, SP.format(m))) for m in ("combined", "grow", "sinter")],
+     *[(lambda m=m: bench_median(BC, SP.format(m))) for m in ("combined", "grow", "sinter")]),
+    ("the layer example took [[768]] s against [[531]] s of loop time with and without it",
+     lambda: loop_time(LOG_GROW), lambda: loop_time(LOG_COMB)),
+    ("[[86]] neighbour-list builds in the [[900 000]] steps of the layer example",
      lambda: log_count(LOG_N1, "Neighbor list builds"), lambda: steps(LOG_N1)),
 )
 
