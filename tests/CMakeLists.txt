@@ -113,3 +113,5 @@ add_test(NAME progress_size
     --out ${CMAKE_CURRENT_BINARY_DIR}/progress_size/series --radii 0.25 --temps 110
     --natoms 100 --sites 1 --hold 2 --jobs 2)
 set_tests_properties(progress_size PROPERTIES PROCESSORS 2)
+# every figure the READMEs and doc pages state from a reference run, recomputed from that file
+add_test(NAME doc_figures COMMAND ${SINTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_figures.py ${PROJECT_SOURCE_DIR})
