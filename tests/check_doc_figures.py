@@ -24,6 +24,10 @@ import sys
 
 import numpy as np
 
+TOOLS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools")
+sys.path.insert(0, TOOLS)
+import frenkel as frenkel_tools  # noqa: E402  (Frenkel, modified Frenkel, the free pair)
+
 TOP = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else
                       os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
@@ -81,6 +85,31 @@ def comment(rel, pattern):
                 if m:
                     return float(m.group(1))
     raise LookupError(f"{rel}: no comment matches {pattern!r}")
+
+
+def thermo(rel, run=0):
+    """the thermo table of the RUN-th run of a LAMMPS log: {column: [values]}"""
+    tables, cols, rows = [], None, []
+    with open(path(rel)) as f:
+        for line in f:
+            words = line.split()
+            if words[:1] == ["Step"]:
+                cols, rows = words, []
+            elif cols and line.startswith("Loop time of"):
+                tables.append({c: [r[i] for r in rows] for i, c in enumerate(cols)})
+                cols = None
+            elif cols and len(words) == len(cols):
+                try:
+                    rows.append([float(w) for w in words])
+                except ValueError:
+                    pass
+    return tables[run]
+
+
+def thermo_at(rel, t, name, run=0):
+    """column NAME of a log's thermo table at simulated time t (column Time)"""
+    d = thermo(rel, run)
+    return d[name][d["Time"].index(float(t))]
 
 
 def loop_times(rel):
@@ -309,6 +338,18 @@ claims(
      lambda: log_count(LOG_N1, "Neighbor list builds"), lambda: steps(LOG_N1)),
 )
 
+
+claims(
+    "examples/two-particle/README.md",
+    ("At 180 s, x/r lies [[3.4]] % below the bare Frenkel curve",
+     lambda: 100.0 * (1.0 - thermo_at(LOG_TWO, 180, "c_neck[2]") / frenkel(180))),
+    ("The n = 1 run takes [[2.0]] s of loop time (its log).", lambda: loop_time(LOG_TWO)),
+    ("`log.15Dec26.pokluda.g++.1` is its log ([[2.6]] s of loop time).",
+     lambda: loop_time(LOG_POKLUDA)),
+    ("([[1.004670]] against [[1.004663]] at 200 s)",
+     lambda: thermo_at(LOG_POKLUDA, 200, "v_a_a0"),
+     lambda: frenkel_tools.modified_frenkel(np.array([200.0]), 666.0)[1][0]),
+)
 
 # ---- the check ----------------------------------------------------------------------
 
