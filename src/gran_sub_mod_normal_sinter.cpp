@@ -27,6 +27,8 @@
 #include "error.h"
 #include "granular_model.h"
 #include "math_const.h"
+#include "modify.h"
+#include "sinter_root_finder.h"
 #include "update.h"
 
 #include <cfloat>
@@ -35,35 +37,7 @@
 using namespace LAMMPS_NS;
 using namespace Granular_NS;
 
-static constexpr int MAX_ITER = 100;
-
 enum { PSI_ZERO, PSI_ONE, PSI_HALF, PSI_GENERAL };
-
-/* ----------------------------------------------------------------------
-   root of a decreasing function in [lo, hi] (f(lo) > 0 >= f(hi)) to machine
-   precision: Newton steps from hi, bisection when a step leaves the bracket.
-   f(x, df) returns f(x) and sets df = f'(x).
-------------------------------------------------------------------------- */
-
-template <class F> static double bracketed_newton(F f, double lo, double hi)
-{
-  double x = hi;
-  for (int it = 0; it < MAX_ITER; it++) {
-    double df;
-    const double fx = f(x, df);
-    if (fx > 0.0)
-      lo = x;
-    else
-      hi = x;
-    double next = x - fx / df;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const bool done = fabs(next - x) <= 4.0 * DBL_EPSILON * next ||
-        hi - lo <= 4.0 * DBL_EPSILON * hi;
-    x = next;
-    if (done) break;
-  }
-  return x;
-}
 
 /* ---------------------------------------------------------------------- */
 
@@ -75,8 +49,8 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   size_history = 2;
   nsvector = 3;
   dt_warned = 0.0;
-  dt_checked = -1.0;
-  meff_warn = 0.0;
+  growth_checked = -1;
+  nroot_failed = 0;
   Fep = 0.0;
   inv_rp_ref = 0.0;
   fa_contact = 0.0;
@@ -129,7 +103,6 @@ void GranSubModNormalSinter::coeffs_to_local()
   phin = pow(phi, n);
   inv_fa_tau = (tau_s > 0.0) ? 1.0 / (fa * tau_s) : 0.0;
   fa_contact = fa;
-  dt_checked = -1.0;
   if (psi == 0.0)
     psi_case = PSI_ZERO;
   else if (psi == 1.0)
@@ -252,14 +225,15 @@ double GranSubModNormalSinter::loading_plastic_overlap(double delta, double dpc)
     if (xi_m >= hi || dk * (D - xi_m) - k1 * pow(xi_m, e) <= 0.0) return 0.0;
     lo = xi_m;
   }
-  const double xi = bracketed_newton(
+  const auto xi = SinterRoot::newton(
       [&](double x, double &dg) {
         const double p = (x > 0.0) ? pow(x, e) : 0.0;
         dg = -dk - ((x > 0.0) ? k1 * e * p / x : 0.0);
         return dk * (D - x) - k1 * p;
       },
-      lo, hi);
-  return xi * dpc;
+      lo, hi, hi);
+  if (!xi.converged) root_failed("loading branch", xi.x * dpc);
+  return xi.x * dpc;
 }
 
 /* ----------------------------------------------------------------------
@@ -281,14 +255,30 @@ double GranSubModNormalSinter::cohesive_plastic_overlap(double delta, double dpc
     return (b >= 0.0) ? (b + sq) / (2.0 * a) : 2.0 * c / (sq - b);
   }
 
-  return bracketed_newton(
-      [&](double dp, double &dh) {
-        const double p = pow(dp / dpc, psi);
+  const auto dp = SinterRoot::newton(
+      [&](double x, double &dh) {
+        const double p = pow(x / dpc, psi);
         const double k = k1 + dk * p;
-        dh = dk * psi * p / dp * (delta - dp) - k;
-        return k * (delta - dp) + kc * delta;
+        dh = dk * psi * p / x * (delta - x) - k;
+        return k * (delta - x) + kc * delta;
       },
-      delta, delta_p);
+      delta, delta_p, delta_p);
+  if (!dp.converged) root_failed("cohesive branch", dp.x);
+  return dp.x;
+}
+
+/* ----------------------------------------------------------------------
+   a root of the laws that did not converge (SinterRoot::MAX_ITERATIONS):
+   counted, and reported once per model, on the rank that met it
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::root_failed(const char *what, double x) const
+{
+  if (nroot_failed++ == 0)
+    error->warning(FLERR,
+                   "{} normal model: root of the {} not converged in {} iterations (last "
+                   "iterate {:.17g}{}); further such roots are counted, not reported",
+                   name, what, SinterRoot::MAX_ITERATIONS, x, rank_suffix());
 }
 
 /* ----------------------------------------------------------------------
@@ -359,31 +349,18 @@ double GranSubModNormalSinter::calculate_forces()
 
 template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
 {
-  // mirror image for walls: overlap 2 delta between spheres of radius R_eff
-  const bool wall = (gm->contact_type != PAIR);
-  const double scale = wall ? 2.0 : 1.0;
-  const double rp = wall ? gm->Reff : 2.0 * gm->Reff;
-  const double inv_rp = 1.0 / rp;
-  const double delta = scale * gm->delta;
+  const PairView c = pair_view();
+  const double inv_rp = 1.0 / c.rp;
   double *history = &gm->history[history_index];
-  double delta_p = scale * history[0];
+  double delta_p = c.scale * history[0];
   // f_a ~ R_eff (JKR pull-off) and tau_s ~ r_p (Frenkel: tau_s = 2 eta r / (3 gamma))
-  const double size = size_factor(rp);
+  const double size = size_factor(c.rp);
   fa_contact = fa * size;
 
-  Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
+  Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p);
 
   if (gm->history_update) {
-    // every contact is checked until one is too stiff for the time step:
-    // (STEPS dt)^2 > t_c^2 = pi^2 m_eff / (scale kcrit), i.e. m_eff < scale meff_warn
-    if (gm->dt != dt_warned) {
-      if (gm->dt != dt_checked) {
-        const double ndt = STEPS_PER_COLLISION * gm->dt;
-        meff_warn = ndt * ndt * kcrit / (MathConst::MY_PI * MathConst::MY_PI);
-        dt_checked = gm->dt;
-      }
-      if (scale * meff_warn > gm->meff) warn_timestep(gm->meff, scale * kcrit);
-    }
+    check_timestep(c.scale * kcrit);
     // sintering moves delta_p on at the force of the branch update (eq. 4), and the
     // step's force is that of the delta_p stored: the same force the setup of a
     // following run (or a restart) recomputes from the history, so that a run split
@@ -395,26 +372,29 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
       const double size2 = size * size;
       if (tau_s > 0.0) {
         double rate = inv_fa_tau * shift / size2;
-        if (pokluda) rate *= pokluda_factor(delta_p * inv_rp);
-        delta_p = sinter_step<NS>(delta_p, rp, inv_rp, Fep, rate, gm->dt, n, invn, phin);
+        if (pokluda) {
+          check_growth();
+          rate *= pokluda_factor(delta_p * inv_rp);
+        }
+        delta_p = sinter_step<NS>(delta_p, c.rp, inv_rp, Fep, rate, gm->dt, n, invn, phin);
       }
       // the adhesion-driven law of the combined variants, the two laws split over the step
       // (n_a = 3, the paper's surface law, with the arithmetic of sinter's n = 3)
       if (inv_fa_tau_a > 0.0) {
         const double rate_a = inv_fa_tau_a * shift / size2;
         delta_p = (n_a == 3.0)
-            ? sinter_step<3>(delta_p, rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, phin_a)
-            : sinter_step<0>(delta_p, rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, phin_a);
+            ? sinter_step<3>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, phin_a)
+            : sinter_step<0>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, phin_a);
       }
-      Fep = elastoplastic_force<PSI>(delta, rp, inv_rp, delta_p);
+      Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p);
     }
-    history[0] = wall ? 0.5 * delta_p : delta_p;
+    history[0] = delta_p / c.scale;
     history[1] = stiffness<PSI>(delta_p * inv_rp);
   }
 
   // per-contact output: the state of this step, as single() sees it later
   if (gm->calculate_svector) {
-    gm->svector[index_svector] = wall ? 0.5 * delta_p : delta_p;
+    gm->svector[index_svector] = delta_p / c.scale;
     gm->svector[index_svector + 1] = stiffness<PSI>(delta_p * inv_rp);
     gm->svector[index_svector + 2] = calculate_contact_radius();
   }
@@ -444,24 +424,62 @@ void GranSubModNormalSinter::set_fncrit()
 }
 
 /* ----------------------------------------------------------------------
-   warn (once per time step value) when a contact of stiffness k (at kcrit for
-   sinter; a wall contact has stiffness 2 k) gets fewer than 10 steps per
-   collision time t_c = pi sqrt(m_eff / k). Ranks other than 0 have no screen:
-   they use stderr.
+   the contact in gm as the pair law sees it: two spheres with r_p = 2 R_eff,
+   or, for a wall, the sphere and its mirror image in the wall (overlap
+   2 delta, r_p = R_eff); the history of a wall contact holds 1/scale of the
+   pair's overlaps
 ------------------------------------------------------------------------- */
 
-void GranSubModNormalSinter::warn_timestep(double meff, double k)
+GranSubModNormalSinter::PairView GranSubModNormalSinter::pair_view() const
 {
+  const bool wall = (gm->contact_type != PAIR);
+  const double scale = wall ? 2.0 : 1.0;
+  return {wall, scale, scale * gm->delta, wall ? gm->Reff : 2.0 * gm->Reff};
+}
+
+/* ----------------------------------------------------------------------
+   warn (once per time step value) when a contact of stiffness k (a wall
+   contact: that of its mirror pair per wall overlap) gets fewer than
+   STEPS_PER_COLLISION steps per collision time t_c = pi sqrt(m_eff / k)
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::check_timestep(double k)
+{
+  if (gm->dt == dt_warned) return;
+  const double ndt = STEPS_PER_COLLISION * gm->dt;
+  if (!(MathConst::MY_PI * MathConst::MY_PI * gm->meff < ndt * ndt * k)) return;
   dt_warned = gm->dt;
-  const double tc = MathConst::MY_PI * sqrt(meff / k);
-  const std::string mesg = fmt::format(
-      "Timestep {:.6g} too large for {} normal model: collision time at stiffness {:.6g} is "
-      "{:.6g} (m_eff = {:.6g}), resolved by fewer than {} steps",
-      gm->dt, name, k, tc, meff, STEPS_PER_COLLISION);
-  if (comm->me == 0)
-    error->warning(FLERR, mesg);
-  else
-    fmt::print(stderr, "WARNING on rank {}: {}\n", comm->me, mesg);
+  const double tc = MathConst::MY_PI * sqrt(gm->meff / k);
+  error->warning(FLERR,
+                 "Timestep {:.6g} too large for {} normal model: collision time at stiffness "
+                 "{:.6g} is {:.6g} (m_eff = {:.6g}), resolved by fewer than {} steps{}",
+                 gm->dt, name, k, tc, gm->meff, STEPS_PER_COLLISION, rank_suffix());
+}
+
+/* ----------------------------------------------------------------------
+   growth = 1 is Pokluda's rate for spheres whose radii grow: without a fix
+   sinter/grow the spheres keep their radii (checked once per run)
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::check_growth()
+{
+  if (growth_checked == update->beginstep) return;
+  growth_checked = update->beginstep;
+  if (modify->get_fix_by_style("^sinter/grow$").empty())
+    error->warning(FLERR,
+                   "{} normal model: growth = 1 (Pokluda's rate for growing radii) without a fix "
+                   "sinter/grow: the radii stay fixed{}",
+                   name, rank_suffix());
+}
+
+/* ----------------------------------------------------------------------
+   warnings are LAMMPS's (counted, thermo_modify warn); one met on another
+   rank than 0 says so, as it reaches that rank's screen and log only
+------------------------------------------------------------------------- */
+
+std::string GranSubModNormalSinter::rank_suffix() const
+{
+  return (comm->me == 0) ? std::string() : fmt::format(" (on MPI rank {})", comm->me);
 }
 
 /* ----------------------------------------------------------------------

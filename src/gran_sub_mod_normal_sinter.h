@@ -18,6 +18,9 @@ GranSubModStyle(sinter,GranSubModNormalSinter,NORMAL);
 
 #include "gran_sub_mod_normal.h"
 
+#include <functional>
+#include <string>
+
 namespace LAMMPS_NS {
 namespace Granular_NS {
 
@@ -56,10 +59,10 @@ namespace Granular_NS {
     double fa_contact;    // f_a of the last contact computed
     void read_reference_size(int index);
     double size_factor(double rp) const { return (inv_rp_ref > 0.0) ? rp * inv_rp_ref : 1.0; }
-    int psi_case;         // which closed form the plastic branches use
-    double dt_warned;     // time step of the last warning (0: none yet)
-    double dt_checked;    // time step meff_warn was computed for
-    double meff_warn;     // m_eff below which a pair contact at kcrit gets < 10 steps
+    int psi_case;                // which closed form the plastic branches use
+    double dt_warned;            // time step of the last time-step warning (0: none yet)
+    bigint growth_checked;       // first step of the run checked for fix sinter/grow
+    mutable bigint nroot_failed;    // roots of the laws that did not converge
 
     // the force loop for one psi case and sintering exponent case, chosen in
     // coeffs_to_local()
@@ -75,6 +78,8 @@ namespace Granular_NS {
     double tau_a, n_a, invn_a, phin_a, inv_fa_tau_a;
     int pokluda;
     void read_combined_law(int index);
+    void mix_combined_law(int index, double *icoeffs, double *jcoeffs,
+                          const std::function<void(double *, double *)> &mix);
     // Pokluda's neck rate over Frenkel's at the plastic overlap x = delta_p / r_p
     static double pokluda_factor(double x);
     template <int PSI, int NS> double contact_force_t();
@@ -92,8 +97,22 @@ namespace Granular_NS {
     template <int PSI> double stiffness(double x) const;
     double loading_plastic_overlap(double delta, double dpc) const;
     double cohesive_plastic_overlap(double delta, double dpc, double delta_p) const;
-    void warn_timestep(double meff, double k);
+    void root_failed(const char *what, double x) const;
+
+    // the contact in gm as two spheres: for a wall, the sphere and its mirror image
+    struct PairView {
+      bool wall;
+      double scale;    // pair overlaps per wall overlap: 2 for a wall, else 1
+      double delta;    // overlap of the pair
+      double rp;       // r_p = 2 R_eff of the pair
+    };
+    PairView pair_view() const;
+    // a WARNING when a contact of stiffness k gets fewer than STEPS_PER_COLLISION
+    // steps per collision time
+    void check_timestep(double k);
     static constexpr double STEPS_PER_COLLISION = 10.0;
+    void check_growth();
+    std::string rank_suffix() const;
   };
 
 }    // namespace Granular_NS

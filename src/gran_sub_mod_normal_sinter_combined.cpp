@@ -36,8 +36,8 @@ using namespace LAMMPS_NS;
 using namespace Granular_NS;
 
 /* ----------------------------------------------------------------------
-   coefficients INDEX.. INDEX+2: tau_a (NULL: no adhesion-driven law), n_a,
-   growth (0: Frenkel's viscous rate, 1: Pokluda's)
+   coefficients INDEX.. INDEX+2: tau_a (NULL: no adhesion-driven law), n_a
+   (NULL with tau_a NULL), growth (0: Frenkel's viscous rate, 1: Pokluda's)
 ------------------------------------------------------------------------- */
 
 void GranSubModNormalSinter::read_combined_law(int index)
@@ -49,7 +49,10 @@ void GranSubModNormalSinter::read_combined_law(int index)
     error->all(FLERR,
                "Illegal {} normal model: tau_a = {} must be > 0 (or NULL: no adhesion-driven law)",
                name, tau_a);
-  if (!(n_a > 0.0)) error->all(FLERR, "Illegal {} normal model: n_a = {} must be > 0", name, n_a);
+  if (tau_a == NULL_COEFF && n_a == NULL_COEFF) n_a = 1.0;    // no law: any exponent
+  if (!(n_a > 0.0))
+    error->all(FLERR, "Illegal {} normal model: n_a = {} must be > 0 (NULL only with tau_a NULL)",
+               name, n_a);
   if (growth != 0.0 && growth != 1.0)
     error->all(FLERR,
                "Illegal {} normal model: growth = {} must be 0 (Frenkel's viscous rate) or 1 "
@@ -86,77 +89,51 @@ double GranSubModNormalSinter::pokluda_factor(double x)
 }
 
 /* ----------------------------------------------------------------------
-   mixing: tau_a as tau_s (geometric mean, none if either side has none);
-   n_a and growth choose the laws and must agree
+   mixing of coefficients INDEX.. INDEX+2: tau_a as tau_s (geometric mean,
+   none if either side has none); n_a and growth choose the laws and must
+   agree (n_a only where both sides have the law). The model's own
+   coefficients are mixed by MIX, of copies in which these three are neutral
+   (MIX runs coeffs_to_local()).
 ------------------------------------------------------------------------- */
 
-// the model's own coefficients mixed by MIX, of copies in which the combined law's
-// three are neutral (its coeffs_to_local() runs inside MIX), then the three
-template <class Mix>
-static void mix_combined(Error *error, const std::string &name, int ncoeffs, double *icoeffs,
-                         double *jcoeffs, double *coeffs, Mix mix)
+void GranSubModNormalSinter::mix_combined_law(int index, double *icoeffs, double *jcoeffs,
+                                              const std::function<void(double *, double *)> &mix)
 {
-  const int index = ncoeffs - 3;
-  if (icoeffs[index + 1] != jcoeffs[index + 1] || icoeffs[index + 2] != jcoeffs[index + 2])
+  const double ti = icoeffs[index], tj = jcoeffs[index];
+  const bool none = (ti == NULL_COEFF || tj == NULL_COEFF);
+  if ((!none && icoeffs[index + 1] != jcoeffs[index + 1]) ||
+      icoeffs[index + 2] != jcoeffs[index + 2])
     error->all(FLERR,
                "Cannot mix {} normal models with different n_a ({} vs {}) or growth ({} vs {}): "
                "set pair_coeff I J explicitly",
                name, icoeffs[index + 1], jcoeffs[index + 1], icoeffs[index + 2],
                jcoeffs[index + 2]);
-  std::vector<double> ci(icoeffs, icoeffs + ncoeffs), cj(jcoeffs, jcoeffs + ncoeffs);
+  std::vector<double> ci(icoeffs, icoeffs + num_coeffs), cj(jcoeffs, jcoeffs + num_coeffs);
   for (auto *c : {&ci, &cj}) {
-    (*c)[index] = GranSubModNormalSinter::NULL_COEFF;
-    (*c)[index + 1] = 1.0;
+    (*c)[index] = NULL_COEFF;
+    (*c)[index + 1] = NULL_COEFF;
     (*c)[index + 2] = 0.0;
   }
   mix(ci.data(), cj.data());
-  const double ti = icoeffs[index], tj = jcoeffs[index];
-  const bool none =
-      (ti == GranSubModNormalSinter::NULL_COEFF || tj == GranSubModNormalSinter::NULL_COEFF);
-  coeffs[index] = none ? GranSubModNormalSinter::NULL_COEFF : sqrt(ti * tj);
-  coeffs[index + 1] = icoeffs[index + 1];
+  coeffs[index] = none ? NULL_COEFF : sqrt(ti * tj);
+  coeffs[index + 1] = none ? NULL_COEFF : icoeffs[index + 1];
   coeffs[index + 2] = icoeffs[index + 2];
 }
 
 /* ---------------------------------------------------------------------- */
 
-GranSubModNormalSinterCombined::GranSubModNormalSinterCombined(GranularModel *gm, LAMMPS *lmp) :
-    GranSubModNormalSinter(gm, lmp)
+GranSubModNormalSinterNoStyle::GranSubModNormalSinterNoStyle(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModNormal(gm, lmp)
 {
-  num_coeffs += 3;
+  num_coeffs = 0;
 }
 
-void GranSubModNormalSinterCombined::coeffs_to_local()
+void GranSubModNormalSinterNoStyle::coeffs_to_local()
 {
-  GranSubModNormalSinter::coeffs_to_local();
-  read_combined_law(num_coeffs - 3);
-}
-
-void GranSubModNormalSinterCombined::mix_coeffs(double *icoeffs, double *jcoeffs)
-{
-  mix_combined(error, name, num_coeffs, icoeffs, jcoeffs, coeffs,
-               [&](double *ci, double *cj) { GranSubModNormalSinter::mix_coeffs(ci, cj); });
-  coeffs_to_local();
-}
-
-/* ---------------------------------------------------------------------- */
-
-GranSubModNormalSinterWLFCombined::GranSubModNormalSinterWLFCombined(GranularModel *gm,
-                                                                     LAMMPS *lmp) :
-    GranSubModNormalSinterWLF(gm, lmp)
-{
-  num_coeffs += 3;
-}
-
-void GranSubModNormalSinterWLFCombined::coeffs_to_local()
-{
-  GranSubModNormalSinterWLF::coeffs_to_local();
-  read_combined_law(num_coeffs - 3);
-}
-
-void GranSubModNormalSinterWLFCombined::mix_coeffs(double *icoeffs, double *jcoeffs)
-{
-  mix_combined(error, name, num_coeffs, icoeffs, jcoeffs, coeffs,
-               [&](double *ci, double *cj) { GranSubModNormalSinterWLF::mix_coeffs(ci, cj); });
-  coeffs_to_local();
+  error->all(FLERR,
+             "Normal model {} does not exist: the sinter styles are sinter[/wlf][/size][/combined] "
+             "(suffixes in this order: sinter, sinter/wlf, sinter/size, sinter/wlf/size, "
+             "sinter/combined, sinter/wlf/combined, sinter/size/combined, "
+             "sinter/wlf/size/combined) and sinter/glass[/size] (the cooled state)",
+             name);
 }

@@ -28,7 +28,7 @@ namespace Granular_NS {
      converts sinter's history.
 
      coefficients: E eta_n0 nu sigma_b p_y f_a
-     history:      sinter's [delta_p, k > 0], converted where first met (keeping the
+     history:      sinter's [delta_p, k > 0], converted on the first step (keeping the
                    force of the contact) to [0] rest overlap delta_0, [1] state:
                    BONDED or OPEN (0: a contact made in the glassy state, delta_0 = 0,
                    not bonded)
@@ -39,11 +39,11 @@ namespace Granular_NS {
     GranSubModNormalSinterGlass(class GranularModel *, class LAMMPS *);
     void coeffs_to_local() override;
     void mix_coeffs(double *, double *) override;
-    double calculate_forces() override;
     double calculate_contact_radius() override;
+    double calculate_forces() override;
     void set_fncrit() override;
 
-    // of the last contact computed: the neck radius if bonded (else 0), the
+    // of the contact evaluated last: the neck radius if bonded (else 0), the
     // compressive part of the force; and the bond strength (rolling neck uses them)
     double bond_radius() const { return a_bond; }
     double compressive_force() const { return (Fel > 0.0) ? Fel : 0.0; }
@@ -56,14 +56,20 @@ namespace Granular_NS {
     double Estar;           // E / (2 (1 - nu^2)): two spheres of the same material
     double sigma_b, p_y;    // bond strength (tension), contact pressure limit
     double fa_sinter;       // f_a of the sintered state: its force k (delta - delta_p) - f_a
-    double estar_mixed;     // E* of a mixed pair of types (0: not mixed)
-    double Fel, a_bond;     // of the last contact: force, bonded neck radius (or 0)
 
-    // the state of the contact in gm, as the pair law sees it (mirror image for walls)
-    void state(double &delta, double &reff, double &delta0, double &flag);
-    double rest_neck(double delta0) const;    // a_0: the lens neck at delta_0
-    double contact_radius(double delta, double reff, double delta0, double a0, double flag) const;
-    double elastic_force(double delta, double reff, double delta0, double a0, double flag) const;
+    // the state of the contact evaluated last (calculate_contact_radius()), as the pair
+    // law sees it (mirror image for walls): rest overlap, its neck, BONDED or OPEN, force,
+    // contact radius, bonded neck radius (or 0); frozen_now: sinter's history converted
+    PairView pv;
+    double reff, delta0, a0, flag, Fel, a, a_bond;
+    bool frozen_now;
+
+    double frozen_rest_overlap(const double *history) const;
+    void flatten();
+    double rest_neck(double d0) const;    // a_0: the lens neck at delta_0
+    // contact radius and force at overlap delta of a rest state (d0, its neck n0, bond)
+    double contact_radius(double delta, double d0, double n0, double bond) const;
+    double elastic_force(double delta, double d0, double n0, double bond) const;
   };
 
 }    // namespace Granular_NS

@@ -9,7 +9,7 @@
 
 /* ----------------------------------------------------------------------
    sinter/size, sinter/wlf/size, sinter/glass/size: one more coefficient,
-   r_ref, after those of the model (doc/gran_sub_mod_sinter.rst, "Size")
+   r_ref, after those of the model (doc/gran_sub_mod_sinter_size.rst)
 ------------------------------------------------------------------------- */
 
 #include "gran_sub_mod_normal_sinter_size.h"
@@ -20,13 +20,13 @@ using namespace Granular_NS;
 GranSubModNormalSinterSize::GranSubModNormalSinterSize(GranularModel *gm, LAMMPS *lmp) :
     GranSubModNormalSinter(gm, lmp)
 {
-  num_coeffs += 1;
+  size_index = num_coeffs++;
 }
 
 void GranSubModNormalSinterSize::coeffs_to_local()
 {
   GranSubModNormalSinter::coeffs_to_local();
-  read_reference_size(num_coeffs - 1);
+  read_reference_size(size_index);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -34,13 +34,13 @@ void GranSubModNormalSinterSize::coeffs_to_local()
 GranSubModNormalSinterWLFSize::GranSubModNormalSinterWLFSize(GranularModel *gm, LAMMPS *lmp) :
     GranSubModNormalSinterWLF(gm, lmp)
 {
-  num_coeffs += 1;
+  size_index = num_coeffs++;
 }
 
 void GranSubModNormalSinterWLFSize::coeffs_to_local()
 {
   GranSubModNormalSinterWLF::coeffs_to_local();
-  read_reference_size(num_coeffs - 1);
+  read_reference_size(size_index);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -48,11 +48,11 @@ void GranSubModNormalSinterWLFSize::coeffs_to_local()
 GranSubModNormalSinterGlassSize::GranSubModNormalSinterGlassSize(GranularModel *gm, LAMMPS *lmp) :
     GranSubModNormalSinterGlass(gm, lmp)
 {
-  num_coeffs += 1;
+  size_index = num_coeffs++;
 }
 
 void GranSubModNormalSinterGlassSize::coeffs_to_local()
 {
   GranSubModNormalSinterGlass::coeffs_to_local();
-  read_reference_size(num_coeffs - 1);
+  read_reference_size(size_index);
 }

@@ -35,18 +35,27 @@ namespace Granular_NS {
    public:
     GranSubModNormalSinterSize(class GranularModel *, class LAMMPS *);
     void coeffs_to_local() override;
+
+   protected:
+    int size_index;    // of r_ref: after those of sinter
   };
 
   class GranSubModNormalSinterWLFSize : public GranSubModNormalSinterWLF {
    public:
     GranSubModNormalSinterWLFSize(class GranularModel *, class LAMMPS *);
     void coeffs_to_local() override;
+
+   protected:
+    int size_index;    // of r_ref: after those of sinter/wlf
   };
 
   class GranSubModNormalSinterGlassSize : public GranSubModNormalSinterGlass {
    public:
     GranSubModNormalSinterGlassSize(class GranularModel *, class LAMMPS *);
     void coeffs_to_local() override;
+
+   protected:
+    int size_index;    // of r_ref: after those of sinter/glass
   };
 
 }    // namespace Granular_NS

@@ -29,17 +29,15 @@
 
 using namespace LAMMPS_NS;
 using namespace Granular_NS;
-using namespace MathExtra;
 
-static constexpr double EPSILON = 1e-10;
+static constexpr double NULL_COEFF = -1.0;    // what GranularModel stores for "NULL"
 
 /* ---------------------------------------------------------------------- */
 
 GranSubModRollingNeck::GranSubModRollingNeck(GranularModel *gm, LAMMPS *lmp) :
-    GranSubModRolling(gm, lmp)
+    GranSubModRollingSDS(gm, lmp)
 {
   num_coeffs = 2;
-  size_history = 3;
   contact_radius_flag = 1;
   Estar = xr = 0.0;
   glass = nullptr;
@@ -51,7 +49,7 @@ void GranSubModRollingNeck::coeffs_to_local()
 {
   Estar = coeffs[0];
   xr = coeffs[1];
-  if (Estar == -1.0) {
+  if (Estar == NULL_COEFF) {
     if (!gm->normal_model->get_material_properties())
       error->all(FLERR,
                  "Rolling neck model: E* = NULL needs a normal model with material properties "
@@ -64,6 +62,23 @@ void GranSubModRollingNeck::coeffs_to_local()
   if (!(xr >= 0.0)) error->all(FLERR, "Illegal rolling neck model: x_r = {} must be >= 0", xr);
 }
 
+/* ----------------------------------------------------------------------
+   E* of a mixed pair from those of the two materials' own pairs, 1 / E*_ij =
+   (1 / E*_ii + 1 / E*_jj) / 2 (exact for 1 / E* = (1 - nu_i^2) / E_i +
+   (1 - nu_j^2) / E_j); NULL on either side: from the mixed normal model
+------------------------------------------------------------------------- */
+
+void GranSubModRollingNeck::mix_coeffs(double *icoeffs, double *jcoeffs)
+{
+  const double ei = icoeffs[0], ej = jcoeffs[0];
+  if (ei == NULL_COEFF || ej == NULL_COEFF)
+    coeffs[0] = NULL_COEFF;
+  else
+    coeffs[0] = (ei == ej) ? ei : 2.0 / (1.0 / ei + 1.0 / ej);
+  coeffs[1] = mix_geom(icoeffs[1], jcoeffs[1]);
+  coeffs_to_local();
+}
+
 /* ---------------------------------------------------------------------- */
 
 void GranSubModRollingNeck::init()
@@ -71,14 +86,24 @@ void GranSubModRollingNeck::init()
   glass = dynamic_cast<GranSubModNormalSinterGlass *>(gm->normal_model);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   rolling sds with the neck's stiffness k_r, damping and moment limit of this
+   contact (LAMMPS's sds limits |f_r| to mu F_ncrit of the normal model)
+------------------------------------------------------------------------- */
 
 void GranSubModRollingNeck::calculate_forces()
 {
   const double a = gm->contact_radius;
   const double reff = gm->Reff;
-  const double k = 4.0 / 3.0 * Estar * a * a * a / (reff * reff);
-  const double gamma = xr * gm->damping_model->get_damp_prefactor();
+  k = 4.0 / 3.0 * Estar * a * a * a / (reff * reff);
+  if (k == 0.0) {
+    // no contact area: no moment, and the rolling displacement starts again
+    MathExtra::zero3(gm->fr);
+    if (gm->history_update)
+      for (int i = 0; i < size_history; i++) gm->history[history_index + i] = 0.0;
+    return;
+  }
+  gamma = xr * gm->damping_model->get_damp_prefactor();
 
   // the limit of |f_r| = M / R_eff: the contact opens at its edge, where the bending
   // stress 4 M / (pi a^3) exceeds the mean pressure F / (pi a^2) plus, for a bonded
@@ -90,44 +115,7 @@ void GranSubModRollingNeck::calculate_forces()
   } else {
     Fhold = gm->normal_model->get_fncrit();
   }
-  const double Frcrit = a * Fhold / (4.0 * reff);
-
-  double *history = &gm->history[history_index];
-  double xi[3] = {history[0], history[1], history[2]};
-  double tmp[3];
-  if (gm->history_update) {
-    // keep the displacement in the tangent plane, with its length
-    const double xin = dot3(xi, gm->nx);
-    if (fabs(xin) * k > EPSILON * Frcrit) {
-      const double len = len3(xi);
-      scale3(xin, gm->nx, tmp);
-      sub3(xi, tmp, xi);
-      const double prj = len3(xi);
-      scale3((prj > 0.0) ? len / prj : 0.0, xi);
-    }
-    scale3(gm->dt, gm->vrl, tmp);
-    add3(xi, tmp, xi);
-  }
-
-  scaleadd3(-k, xi, -gamma, gm->vrl, gm->fr);
-
-  // beyond the limit the spring slips: the displacement that gives the limit
-  const double fr = len3(gm->fr);
-  if (fr > Frcrit) {
-    if (k > 0.0 && len3(xi) != 0.0) {
-      scale3(-Frcrit / (k * fr), gm->fr, xi);
-      scale3(-gamma / k, gm->vrl, tmp);
-      add3(xi, tmp, xi);
-      scale3(Frcrit / fr, gm->fr);
-    } else {
-      zero3(gm->fr);
-      if (k == 0.0) zero3(xi);
-    }
-  }
-
-  if (gm->history_update) {
-    history[0] = xi[0];
-    history[1] = xi[1];
-    history[2] = xi[2];
-  }
+  const double fncrit = gm->normal_model->get_fncrit();
+  mu = (fncrit > 0.0) ? a * Fhold / (4.0 * reff * fncrit) : 0.0;
+  GranSubModRollingSDS::calculate_forces();
 }

@@ -33,12 +33,14 @@ namespace Granular_NS {
 
      coefficients: E* (NULL: from the normal model's E and nu), x_r (damping: x_r
      times the normal damping prefactor, as mindlin's x_gamma)
-     history:      the rolling displacement (3), as rolling sds              */
+     history:      the rolling displacement (3): rolling sds with k_r, its damping
+                   and its limit set per contact                             */
 
-  class GranSubModRollingNeck : public GranSubModRolling {
+  class GranSubModRollingNeck : public GranSubModRollingSDS {
    public:
     GranSubModRollingNeck(class GranularModel *, class LAMMPS *);
     void coeffs_to_local() override;
+    void mix_coeffs(double *, double *) override;
     void init() override;
     void calculate_forces() override;
 
