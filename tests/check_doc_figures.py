@@ -112,6 +112,26 @@ def thermo_at(rel, t, name, run=0):
     return d[name][d["Time"].index(float(t))]
 
 
+def log_section(rel, section, run=0):
+    """the average time (s) of a section (Pair, Modify, ...) in a log's timing table"""
+    tables, current = [], None
+    with open(path(rel)) as f:
+        for line in f:
+            if line.startswith("Section |"):
+                current = {}
+            elif current is not None:
+                cells = [c.strip() for c in line.split("|")]
+                if len(cells) >= 3 and cells[0] and not cells[0].startswith("-"):
+                    try:
+                        current[cells[0]] = float(cells[2])
+                    except ValueError:
+                        pass
+                if not line.strip():
+                    tables.append(current)
+                    current = None
+    return tables[run][section]
+
+
 def loop_times(rel):
     """the 'Loop time of T on P procs for N steps' lines of a LAMMPS log: [(T, P, N)]"""
     out = []
@@ -164,9 +184,12 @@ def comment_of(rel, quantity, pattern):
 
 
 def at(rel, t, name, tcol="t_s"):
-    """column NAME of a time series at time t, interpolated linearly between its
-    samples as tools/plot_layer.py and tools/analyze_contacts.py do"""
-    return float(np.interp(t, column(rel, tcol), column(rel, name)))
+    """column NAME of a time series at a sampled time t (between samples a curve of
+    the layer is not known to the third digit that the docs write: no interpolation)"""
+    ts = column(rel, tcol)
+    if float(t) not in ts:
+        raise LookupError(f"{rel}: no sample at t = {t}")
+    return column(rel, name)[ts.index(float(t))]
 
 
 def frenkel(t, tau=666.0):
@@ -199,18 +222,37 @@ BENCH = "bench/reference/bench_15Dec26.csv"
 BENCH_C = "bench/reference/bench_15Dec26_combined.csv"
 
 
+# the layer runs with a log: its thermo lines (every 10 s) give the times the CSV
+# (every 3 s) does not sample
+RUN_LOG = {N1: LOG_N1, COMB: LOG_COMB, GROW: LOG_GROW}
+LOG_COLUMNS = {"x_over_rp": "c_neck[2]", "deltap_over_rp": "c_neck[4]",
+               "coordination": "c_neck[5]", "thickness_m": "v_thick",
+               "solid_fraction": "v_solid", "box_width_m": "Lx",
+               "stress_inplane_pa": "v_s_inplane", "radius_over_a0": "v_a_a0"}
+
+
+def layer(rel, t, name):
+    """column NAME of a layer run at t: the CSV's sample, or its log's thermo line"""
+    try:
+        return at(rel, t, name)
+    except LookupError:
+        if rel not in RUN_LOG:
+            raise
+        return thermo_at(RUN_LOG[rel], t, LOG_COLUMNS[name])
+
+
 def lag(rel, t):
     """how far the mean neck of a layer run lies behind Frenkel at t (%)"""
-    return 100.0 * (1.0 - at(rel, t, "x_over_rp") / frenkel(t))
+    return 100.0 * (1.0 - layer(rel, t, "x_over_rp") / frenkel(t))
 
 
 def over_frenkel(rel, t):
-    return at(rel, t, "x_over_rp") / frenkel(t)
+    return layer(rel, t, "x_over_rp") / frenkel(t)
 
 
 def thickness_change(rel, t):
     """change of the layer's thickness since t = 0 (%)"""
-    return 100.0 * (at(rel, t, "thickness_m") / at(rel, 0, "thickness_m") - 1.0)
+    return 100.0 * (layer(rel, t, "thickness_m") / layer(rel, 0, "thickness_m") - 1.0)
 
 
 def minutes(seconds):
@@ -225,6 +267,37 @@ CLAIMS = []
 def claims(doc, *items):
     for text, *figures in items:
         CLAIMS.append((doc, text, figures))
+
+
+class TableRow:
+    """a row of a table in the doc, found by its first cells (PREFIX, e.g.
+    "| (d) substrate | 20 |"); the figures are the numbers of the cells after it,
+    left to right (the statement is the row as the doc writes it)"""
+
+    def __init__(self, prefix):
+        self.prefix = prefix
+
+    def text(self, doc_text, nfigures):
+        lines = [ln.strip() for ln in doc_text.splitlines() if ln.strip().startswith(self.prefix)]
+        if len(lines) != 1:
+            raise LookupError(f"{len(lines)} rows begin with {self.prefix!r}")
+        rest = lines[0][len(self.prefix):]
+        out, n = [], 0
+        for m in NUMBER_IN.finditer(rest):
+            if n == nfigures:
+                break
+            out.append((m.start(), m.end()))
+            n += 1
+        for start, end in reversed(out):
+            rest = rest[:start] + "[[" + rest[start:end] + "]]" + rest[end:]
+        return self.prefix + rest
+
+
+def rows(doc, *items):
+    """claims on table rows: (prefix, figure, figure, ...), None for a number of the row
+    that no reference file gives (left unchecked)"""
+    for prefix, *figures in items:
+        CLAIMS.append((doc, TableRow(prefix), figures))
 
 
 claims(
@@ -351,8 +424,270 @@ claims(
      lambda: frenkel_tools.modified_frenkel(np.array([200.0]), 666.0)[1][0]),
 )
 
+# the layer (examples/layer)
+RUNS = {"(d) substrate": "layer_n1_substrate", "(b) frictionless": "layer_n1_frictionless",
+        "(a) stress-free": "layer_n1_stress-free", "(c) free (default)": "layer_n1"}
+
+
+def ctl(run, t, col):
+    """the controls' table (analyze_contacts.py --controls, from the dumps)"""
+    return value(CONTROLS, col, run=run, t_s=t)
+
+
+def controls_row(label, t):
+    run = RUNS[label]
+    pct = 100.0
+    return (f"| {label} | {t} |",
+            *[(lambda c=c: ctl(run, t, c)) for c in
+              ("x_over_frenkel", "x_orig_over_frenkel", "dp_over_free", "fep_over_fa")],
+            lambda: pct * ctl(run, t, "tension_share"), lambda: pct * ctl(run, t, "full_share"),
+            *[(lambda c=c: ctl(run, t, c)) for c in
+              ("stress_inplane_pa", "stress_normal_pa", "wall_ft_per_contact_fa")],
+            lambda: pct * ctl(run, t, "box_width_change"), lambda: pct * ctl(run, t, "thickness_change"),
+            lambda: ctl(run, t, "contacts_gained"), lambda: ctl(run, t, "contacts_lost"))
+
+
+def free_pair(t):
+    """the free pair of the layer's law (tools/frenkel.py) over Frenkel"""
+    return float(frenkel_tools.free_pair_neck(np.array([float(t)]), 666.0)[0]) / frenkel(t)
+
+
+def grown(rel, t):
+    """x over the radius before growth: x/r_p times the mean a/a0"""
+    return layer(rel, t, "x_over_rp") * layer(rel, t, "radius_over_a0")
+
+
+def modified_frenkel(t):
+    return float(frenkel_tools.modified_frenkel(np.array([float(t)]), 666.0)[0][0])
+
+
+def combined_free_pair(t, tau_s=666.0, tau_a=396000.0):
+    """delta_p/r_p of a free pair of sinter/combined (n = 1, n_a = 3) at t, from the
+    closed form t(x) = x tau_s - sqrt(A/B^3) atan(x sqrt(B/A)), A = 1/(3 tau_a),
+    B = 1/tau_s (doc/gran_sub_mod_sinter_combined.rst), solved by bisection"""
+    A, B = 1.0 / (3.0 * tau_a), 1.0 / tau_s
+    lo, hi = 0.0, 1.0
+    for _ in range(200):
+        x = 0.5 * (lo + hi)
+        tx = x * tau_s - math.sqrt(A / B**3) * math.atan(x * math.sqrt(B / A))
+        lo, hi = (x, hi) if tx < t else (lo, x)
+    return 0.5 * (lo + hi)
+
+
+def largest_change(rel, ref, name, t_min=0.0):
+    """the largest |rel / ref - 1| (%) of a column over the samples both runs have"""
+    a, b = table(rel), {r["t_s"]: r for r in table(ref)}
+    return max(100.0 * abs(num(r[name]) / num(b[r["t_s"]][name]) - 1.0)
+               for r in a if r["t_s"] in b and num(r["t_s"]) >= t_min and num(b[r["t_s"]][name]) != 0)
+
+
+L = "examples/layer/README.md"
+SUB = LAYER + "layer_n1_substrate.csv"
+N3S = LAYER + "layer_n3_substrate.csv"
+T05 = LAYER + "layer_n1_tau0.5.csv"
+SF05 = LAYER + "layer_n1_stress-free_tau0.5.csv"
+DT2 = LAYER + "conv_dt2.csv"
+TC2 = LAYER + "conv_tc2.csv"
+sub_rows = [r for r in table(CONTROLS) if r["run"] == "layer_n1_substrate"] if os.path.exists(
+    path(CONTROLS)) else []
+claims(
+    L,
+    ("the in-plane stress of the deposited packing, [[4.1]] kPa", lambda: at(N1, 0, "stress_inplane_pa") / 1e3),
+    ("While the layer shrinks, the residual in-plane stress is [[74]]–[[92]] Pa, under 1 % of the "
+     "[[9.6]]–[[12.7]] kPa that the held film carries.",
+     lambda: min(ctl("layer_n1", t, "stress_inplane_pa") for t in (20, 60, 120)),
+     lambda: max(ctl("layer_n1", t, "stress_inplane_pa") for t in (20, 60, 120)),
+     lambda: min(ctl("layer_n1_substrate", t, "stress_inplane_pa") for t in (20, 60, 120, 180)) / 1e3,
+     lambda: max(ctl("layer_n1_substrate", t, "stress_inplane_pa") for t in (20, 60, 120, 180)) / 1e3),
+    ("- 2178 particles, layer thickness 2⟨z⟩ = [[15.3]] µm ([[5.1]] mean diameters), solid fraction [[0.564]].",
+     lambda: at(N1, 0, "thickness_m") * 1e6, lambda: at(N1, 0, "thickness_m") / 3e-6,
+     lambda: at(N1, 0, "solid_fraction")),
+    ("- [[5133]] contacts, coordination [[4.71]].", lambda: at(N1, 0, "contacts"),
+     lambda: at(N1, 0, "coordination")),
+    ("The initial mean x/r_p is [[0.035]], from the elastic overlaps alone.",
+     lambda: at(N1, 0, "x_over_rp")),
+    ("A free pair of the same law (elastic overlap f_a/k, cap φ) is at [[1.013]], [[0.992]], [[0.978]] "
+     "and [[0.839]] of Frenkel at 20, 60, 120 and 180 s.", *[(lambda t=t: free_pair(t)) for t in (20, 60, 120, 180)]),
+    ("  - The in-plane tension is [[9.6]]–[[12.7]] kPa, and [[81]]–[[86]] % of the contacts are in tension.",
+     lambda: min(num(r["stress_inplane_pa"]) for r in sub_rows) / 1e3,
+     lambda: max(num(r["stress_inplane_pa"]) for r in sub_rows) / 1e3,
+     lambda: 100 * min(num(r["tension_share"]) for r in sub_rows[:3]),
+     lambda: 100 * max(num(r["tension_share"]) for r in sub_rows[:3])),
+    ("The mean f_ep/f_a is [[0.67]]–[[0.70]], and δ_p grows at [[0.69]] (20 s) to [[0.54]] (180 s) of "
+     "the free pair's rate.",
+     lambda: min(num(r["fep_over_fa"]) for r in sub_rows),
+     lambda: max(num(r["fep_over_fa"]) for r in sub_rows),
+     lambda: ctl("layer_n1_substrate", 20, "dp_over_free"),
+     lambda: ctl("layer_n1_substrate", 180, "dp_over_free")),
+    ("The neck grows as √δ: √[[0.688]] = [[0.83]] against the [[0.818]] measured at 20 s.",
+     lambda: ctl("layer_n1_substrate", 20, "dp_over_free"),
+     lambda: math.sqrt(ctl("layer_n1_substrate", 20, "dp_over_free")),
+     lambda: ctl("layer_n1_substrate", 20, "x_over_frenkel")),
+    ("The contacts the tension breaks ([[186]] by 20 s)", lambda: ctl("layer_n1_substrate", 20, "contacts_lost")),
+    ("  - the tension falls to [[103]]–[[111]] Pa and the mean f_ep/f_a to [[0.998]]–[[1.000]];",
+     lambda: ctl("layer_n1_stress-free", 20, "stress_inplane_pa"),
+     lambda: ctl("layer_n1_stress-free", 60, "stress_inplane_pa"),
+     lambda: ctl("layer_n1_stress-free", 20, "fep_over_fa"),
+     lambda: ctl("layer_n1_stress-free", 60, "fep_over_fa")),
+    ("  - the original contacts sinter at [[1.003]] of Frenkel (free pair [[1.013]]) at 20 s.",
+     lambda: ctl("layer_n1_stress-free", 20, "x_orig_over_frenkel"), lambda: free_pair(20)),
+    ("  - The mean lags by [[2.3]] % at 20 s and [[6.5]] % at 60 s, because of the contacts formed "
+     "since t = 0 ([[830]] and [[1536]]), which started sintering late.",
+     lambda: 100 * (1 - ctl("layer_n1_stress-free", 20, "x_over_frenkel")),
+     lambda: 100 * (1 - ctl("layer_n1_stress-free", 60, "x_over_frenkel")),
+     lambda: ctl("layer_n1_stress-free", 20, "contacts_gained"),
+     lambda: ctl("layer_n1_stress-free", 60, "contacts_gained")),
+    ("  - Wall friction still drags on the bottom layer ([[0.22]]–[[0.31]] f_a per wall contact). The "
+     "original contacts fall to [[0.974]] at 60 s (free pair [[0.992]]).",
+     lambda: ctl("layer_n1_stress-free", 20, "wall_ft_per_contact_fa"),
+     lambda: ctl("layer_n1_stress-free", 60, "wall_ft_per_contact_fa"),
+     lambda: ctl("layer_n1_stress-free", 60, "x_orig_over_frenkel"), lambda: free_pair(60)),
+    ("(−[[3.4]] % in thickness by 20 s, [[1151]] contacts gained), which relaxes the tension to "
+     "[[1.75]] kPa: [[0.954]] at 20 s.",
+     lambda: -100 * ctl("layer_n1_frictionless", 20, "thickness_change"),
+     lambda: ctl("layer_n1_frictionless", 20, "contacts_gained"),
+     lambda: ctl("layer_n1_frictionless", 20, "stress_inplane_pa") / 1e3,
+     lambda: ctl("layer_n1_frictionless", 20, "x_over_frenkel")),
+    ("  - The fixed box then loads it again: [[8.2]] kPa, f_ep/f_a = [[0.81]], [[0.901]] at 60 s.",
+     lambda: ctl("layer_n1_frictionless", 60, "stress_inplane_pa") / 1e3,
+     lambda: ctl("layer_n1_frictionless", 60, "fep_over_fa"),
+     lambda: ctl("layer_n1_frictionless", 60, "x_over_frenkel")),
+    ("- **Both removed** (c, the default): the original contacts follow the free pair exactly, "
+     "[[1.012]] / [[0.991]] / [[0.977]] / [[0.838]] against [[1.013]] / [[0.992]] / [[0.978]] / [[0.839]].",
+     *[(lambda t=t: ctl("layer_n1", t, "x_orig_over_frenkel")) for t in (20, 60, 120, 180)],
+     *[(lambda t=t: free_pair(t)) for t in (20, 60, 120, 180)]),
+    ("Its thickness falls about as much as the free layer's (−[[11.57]] % against −[[11.65]] % by 180 s), "
+     "but its width cannot, so its solid fraction rises only to [[0.638]] (free: [[0.768]]).",
+     lambda: -100 * ctl("layer_n1_substrate", 180, "thickness_change"),
+     lambda: -100 * ctl("layer_n1", 180, "thickness_change"),
+     lambda: at(SUB, 180, "solid_fraction"), lambda: at(N1, 180, "solid_fraction")),
+    ("- **Within the target:** −[[3.5]] % at 20 s (target 5 %) and −[[4.7]] % at 60 s (target 10 %).",
+     lambda: lag(N1, 20), lambda: lag(N1, 60)),
+    ("  - The original contacts are at +[[1.2]] % and −[[0.9]] % of Frenkel. That is the free pair's "
+     "+[[1.3]] % and −[[0.8]] %",
+     lambda: 100 * (ctl("layer_n1", 20, "x_orig_over_frenkel") - 1),
+     lambda: 100 * (1 - ctl("layer_n1", 60, "x_orig_over_frenkel")),
+     lambda: 100 * (free_pair(20) - 1), lambda: 100 * (1 - free_pair(60))),
+    ("  - The whole difference is the [[1040]] (20 s) and [[1414]] (60 s) contacts formed since t = 0",
+     lambda: ctl("layer_n1", 20, "contacts_gained"), lambda: ctl("layer_n1", 60, "contacts_gained")),
+    ("the coordination goes from [[4.71]] to [[5.2]] in 10 s.",
+     lambda: layer(N1, 0, "coordination"), lambda: layer(N1, 10, "coordination")),
+    ("- **At 120 s: −[[8.7]] %.** The original contacts are at [[0.977]] (free pair [[0.978]]). The "
+     "[[2114]] late contacts make the rest.",
+     lambda: lag(N1, 120), lambda: ctl("layer_n1", 120, "x_orig_over_frenkel"), lambda: free_pair(120),
+     lambda: ctl("layer_n1", 120, "contacts_gained")),
+    ("- **At 180 s: −[[21]] %**, from φ.", lambda: lag(N1, 180)),
+    ("a free pair is then at [[0.839]] of Frenkel.", lambda: free_pair(180)),
+    ("  - [[71]] % of the contacts are fully sintered at 180 s (none at 120 s).",
+     lambda: 100 * ctl("layer_n1", 180, "full_share")),
+    ("  - The original contacts are at [[0.838]], the capped free pair's value; the late contacts bring "
+     "the mean to [[0.788]].",
+     lambda: ctl("layer_n1", 180, "x_orig_over_frenkel"), lambda: over_frenkel(N1, 180)),
+    ("width −[[8.8]] %, thickness −[[11.65]] % ([[15.3]] to [[13.5]] µm). The solid fraction rises from "
+     "[[0.564]] to [[0.768]] and the coordination from [[4.71]] to [[6.93]].",
+     lambda: -100 * ctl("layer_n1", 180, "box_width_change"), lambda: -thickness_change(N1, 180),
+     lambda: at(N1, 0, "thickness_m") * 1e6, lambda: at(N1, 180, "thickness_m") * 1e6,
+     lambda: at(N1, 0, "solid_fraction"), lambda: at(N1, 180, "solid_fraction"),
+     lambda: at(N1, 0, "coordination"), lambda: at(N1, 180, "coordination")),
+    ("- **Cost:** [[450]] s of loop time on 2 ranks (`log.15Dec26.layer_n1.g++.2`); the held film took "
+     "[[322]] s in `bench/benchmark.py --full`",
+     lambda: loop_time(LOG_N1), lambda: bench(BENCH, "measured loop time (2 ranks)")),
+    ("  - Pair takes [[317]] s: the free layer ends with [[6.9]] contacts per particle, the held film "
+     "with [[5.6]].", lambda: log_section(LOG_N1, "Pair"), lambda: at(N1, 180, "coordination"),
+     lambda: at(SUB, 180, "coordination")),
+    ("  - Modify takes [[49]] s: the barostat and the virial of every step.",
+     lambda: log_section(LOG_N1, "Modify")),
+    ("  - There are [[86]] neighbour-list builds.", lambda: log_count(LOG_N1, "Neighbor list builds")),
+    ("(`layer.png`, [[900 000]] steps, [[450]] s of loop time on 2 ranks)",
+     lambda: steps(LOG_N1), lambda: loop_time(LOG_N1)),
+    ("- It thins the layer less: [[15.3]] to [[14.5]] µm free (the width to [[58.3]] µm), and to "
+     "[[14.6]] µm held.", lambda: at(N3, 0, "thickness_m") * 1e6, lambda: at(N3, 180, "thickness_m") * 1e6,
+     lambda: at(N3, 180, "box_width_m") * 1e6, lambda: at(N3S, 180, "thickness_m") * 1e6),
+    ("×[[1.61]] at 10 s, ×[[1.26]] at 30 s, [[0.98]] at 120 s. n = 1 alone is below Frenkel from the start "
+     "([[0.97]] at 20 s)",
+     lambda: over_frenkel(COMB, 10), lambda: over_frenkel(COMB, 30), lambda: over_frenkel(COMB, 120),
+     lambda: over_frenkel(N1, 20)),
+    ("The layer's mean δ_p/r_p at 30 s, [[0.0729]], is [[2.8]] % below the free pair's [[0.0750]] "
+     "(closed form).", lambda: at(COMB, 30, "deltap_over_rp"),
+     lambda: 100 * (1 - at(COMB, 30, "deltap_over_rp") / combined_free_pair(30)),
+     lambda: combined_free_pair(30)),
+    ("with the mean δ_p/r_p at [[0.186]], near the fully sintered overlap",
+     lambda: at(COMB, 180, "deltap_over_rp")),
+    ("- **With growth** the particles are [[1.56]] % larger at 120 s and [[1.60]] % at 180 s",
+     lambda: 100 * (at(GROW, 120, "radius_over_a0") - 1), lambda: 100 * (at(GROW, 180, "radius_over_a0") - 1)),
+    ("90 s, when the radii are [[1.0]] % larger", lambda: 100 * (at(GROW, 90, "radius_over_a0") - 1)),
+    ("Against modified Frenkel: [[1.04]] at 120 s.", lambda: grown(GROW, 120) / modified_frenkel(120)),
+    ("- **Thickness** (2⟨z⟩, [[15.32]] µm at the start): combined −[[4.5]] % after 20 s (n = 1: −[[3.0]] %), "
+     "−[[7.9]] % after 60 s (−[[6.1]] %), −[[11.6]] % after 120 s (−[[10.6]] %), −[[11.7]] % at 180 s, about the "
+     "n = 1 layer's final −[[11.65]] %. With growth −[[10.1]] % at 180 s: [[13.76]] µm against [[13.53]] µm, a ratio "
+     "of [[1.017]], the particles' growth of [[1.6]] %.",
+     lambda: at(COMB, 0, "thickness_m") * 1e6,
+     lambda: -thickness_change(COMB, 20), lambda: -thickness_change(N1, 20),
+     lambda: -thickness_change(COMB, 60), lambda: -thickness_change(N1, 60),
+     lambda: -thickness_change(COMB, 120), lambda: -thickness_change(N1, 120),
+     lambda: -thickness_change(COMB, 180), lambda: -thickness_change(N1, 180),
+     lambda: -thickness_change(GROW, 180),
+     lambda: at(GROW, 180, "thickness_m") * 1e6, lambda: at(COMB, 180, "thickness_m") * 1e6,
+     lambda: at(GROW, 180, "thickness_m") / at(COMB, 180, "thickness_m"),
+     lambda: 100 * (at(GROW, 180, "radius_over_a0") - 1)),
+    ("- **Cost**: the growing run took [[768]] s of loop time against [[531]] s without growth",
+     lambda: loop_time(LOG_GROW), lambda: loop_time(LOG_COMB)),
+    ("- **Time step halved** (2e-4 to 1e-4 s): x/r_p changes by at most **[[0.11]] %**, δ_p/r_p by [[0.15]] %.",
+     lambda: largest_change(DT2, N1, "x_over_rp"), lambda: largest_change(DT2, N1, "deltap_over_rp")),
+    ("which gives [[4990]] contacts instead of [[5133]]", lambda: at(TC2, 0, "contacts"),
+     lambda: at(N1, 0, "contacts")),
+    ("  - δ_p/r_p changes by at most **[[1.0]] %**;", lambda: largest_change(TC2, N1, "deltap_over_rp")),
+    ("  - x/r_p by less than **[[2.7]] % from t = 15 s on**, [[0.6]] % at 45 s;",
+     lambda: largest_change(TC2, N1, "x_over_rp", t_min=15),
+     lambda: 100 * abs(at(TC2, 45, "x_over_rp") / at(N1, 45, "x_over_rp") - 1)),
+    ("  - early on x/r_p is lower (−[[9.9]] % at 3 s)",
+     lambda: 100 * (1 - at(TC2, 3, "x_over_rp") / at(N1, 3, "x_over_rp"))),
+)
+rows(
+    L,
+    *[controls_row(label, t) for label, t in
+      [("(d) substrate", 20), ("(d) substrate", 60), ("(d) substrate", 120), ("(d) substrate", 180),
+       ("(b) frictionless", 20), ("(b) frictionless", 60), ("(a) stress-free", 20), ("(a) stress-free", 60),
+       ("(c) free (default)", 20), ("(c) free (default)", 60), ("(c) free (default)", 120),
+       ("(c) free (default)", 180)]],
+    ("| 2 s (default) |", *[(lambda t=t: over_frenkel(N1, t)) for t in (20, 60, 120, 180)],
+     *[(lambda t=t: layer(N1, t, "stress_inplane_pa")) for t in (20, 60, 120, 180)]),
+    ("| 0.5 s |", None, *[(lambda t=t: over_frenkel(T05, t)) for t in (60, 120, 180)],
+     None, *[(lambda t=t: at(T05, t, "stress_inplane_pa")) for t in (60, 120, 180)]),
+    ("| 2 s, with friction (a) |", *[(lambda t=t: ctl("layer_n1_stress-free", t, "x_over_frenkel")) for t in (20, 60)],
+     *[(lambda t=t: ctl("layer_n1_stress-free", t, "stress_inplane_pa")) for t in (20, 60)]),
+    ("| 0.5 s, with friction (a) |", None, lambda: over_frenkel(SF05, 60), None,
+     lambda: at(SF05, 60, "stress_inplane_pa")),
+    ("| (d) held film |", *[(lambda t=t: 100 * (1 - ctl("layer_n1_substrate", t, "x_over_frenkel"))) for t in (20, 60)]),
+    ("| (b) friction removed |", *[(lambda t=t: 100 * (1 - ctl("layer_n1_frictionless", t, "x_over_frenkel")))
+                                   for t in (20, 60)]),
+    ("| (a) lateral constraint removed |", *[(lambda t=t: 100 * (1 - ctl("layer_n1_stress-free", t, "x_over_frenkel")))
+                                             for t in (20, 60)]),
+    ("| (c) both removed |", *[(lambda t=t: 100 * (1 - ctl("layer_n1", t, "x_over_frenkel"))) for t in (20, 60)]),
+    ("| mean x/r_p |", *[(lambda t=t: layer(N1, t, "x_over_rp")) for t in (20, 60, 120, 180)]),
+    ("| Frenkel sqrt(t/τ_s) |", *[(lambda t=t: frenkel(t)) for t in (20, 60, 120, 180)]),
+    ("| **ratio sim / Frenkel** |", *[(lambda t=t: over_frenkel(N1, t)) for t in (20, 60, 120, 180)]),
+    ("| film held by its substrate (d) |", *[(lambda t=t: ctl("layer_n1_substrate", t, "x_over_frenkel"))
+                                             for t in (20, 60, 120, 180)]),
+    ("| free: n = 3 / n = 1 |", None, None, None,
+     *[f for t in (60, 120, 180) for f in (lambda t=t: at(N3, t, "x_over_rp"), lambda t=t: at(N1, t, "x_over_rp"),
+                                            lambda t=t: 100 * (at(N3, t, "x_over_rp") / at(N1, t, "x_over_rp") - 1))]),
+    ("| held film: n = 3 / n = 1 |", None, None, None,
+     *[f for t in (60, 120, 180) for f in (lambda t=t: at(N3S, t, "x_over_rp"), lambda t=t: at(SUB, t, "x_over_rp"),
+                                            lambda t=t: 100 * (at(N3S, t, "x_over_rp") / at(SUB, t, "x_over_rp") - 1))]),
+    ("| n = 1 |", *[(lambda t=t: layer(N1, t, "x_over_rp")) for t in (10, 20, 30, 60, 90, 120, 180)]),
+    ("| n = 3 |", None, None, *[(lambda t=t: at(N3, t, "x_over_rp")) for t in (30, 60, 90, 120, 180)]),
+    ("| combined |", *[(lambda t=t: layer(COMB, t, "x_over_rp")) for t in (10, 20, 30, 60, 90, 120, 180)]),
+    ("| combined, growing |", *[(lambda t=t: grown(GROW, t)) for t in (10, 20, 30, 60, 90, 120, 180)]),
+    ("| combined ÷ Frenkel |", *[(lambda t=t: over_frenkel(COMB, t)) for t in (10, 20, 30, 60, 90, 120, 180)]),
+    ("| growing ÷ Frenkel |", *[(lambda t=t: grown(GROW, t) / frenkel(t)) for t in (10, 20, 30, 60, 90, 120, 180)]),
+    ("| growing ÷ modified Frenkel |", *[(lambda t=t: grown(GROW, t) / modified_frenkel(t))
+                                         for t in (10, 20, 30, 60, 90, 120, 180)]),
+)
+
 # ---- the check ----------------------------------------------------------------------
 
+NUMBER_IN = re.compile(r"(?<![\w.])[+\-−]?\d+(?:\.\d+)?(?:e[+\-−]?\d+)?(?![\w.])")
 NUMBER = re.compile(r"^([+\-−]?)(\d[\d  ]*)(?:\.(\d+))?(?:e([+\-−]?\d+))?$")
 
 
@@ -367,7 +702,9 @@ def render(stated, x):
     if exp is not None:
         s = f"{x:.{decimals}e}"
         mant, e = s.split("e")
-        s = f"{mant}e{int(e)}"
+        digits = len(exp.lstrip("+-−"))
+        esign = "-" if int(e) < 0 else ("+" if exp[:1] == "+" else "")
+        s = f"{mant}e{esign}{abs(int(e)):0{digits}d}"
     else:
         s = f"{x:.{decimals}f}"
     if s.startswith("-") and float(s) == 0.0:
@@ -396,22 +733,31 @@ def flat(text):
 
 
 def main():
-    docs = {}
+    docs, raw = {}, {}
     failures = 0
     per_doc = {}
     for doc, text, figures in CLAIMS:
         per_doc[doc] = per_doc.get(doc, 0) + 1
         if doc not in docs:
             with open(path(doc), encoding="utf-8") as f:
-                docs[doc] = flat(f.read())
+                raw[doc] = f.read()
+            docs[doc] = flat(raw[doc])
+        problems = []
+        if isinstance(text, TableRow):
+            try:
+                text = text.text(raw[doc], len(figures))
+            except LookupError as e:
+                problems.append(str(e))
+                text = text.prefix
         stated = re.findall(r"\[\[(.*?)\]\]", text)
         plain = flat(re.sub(r"\[\[(.*?)\]\]", r"\1", text))
-        problems = []
-        if len(stated) != len(figures):
+        if len(stated) != len(figures) and not problems:
             problems.append(f"{len(stated)} figures marked, {len(figures)} functions")
         if plain not in docs[doc]:
             problems.append("statement not found verbatim in the doc")
         for s, fn in zip(stated, figures):
+            if fn is None:
+                continue
             try:
                 x = fn()
                 got = render(s, x)
