@@ -27,6 +27,7 @@ import numpy as np
 TOOLS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools")
 sys.path.insert(0, TOOLS)
 import frenkel as frenkel_tools  # noqa: E402  (Frenkel, modified Frenkel, the free pair)
+import wlf  # noqa: E402  (the WLF shift of sinter/wlf, the heating protocol's equivalent time)
 
 TOP = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else
                       os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -683,6 +684,157 @@ rows(
     ("| growing ÷ Frenkel |", *[(lambda t=t: grown(GROW, t) / frenkel(t)) for t in (10, 20, 30, 60, 90, 120, 180)]),
     ("| growing ÷ modified Frenkel |", *[(lambda t=t: grown(GROW, t) / modified_frenkel(t))
                                          for t in (10, 20, 30, 60, 90, 120, 180)]),
+)
+
+# heating (examples/heating)
+H = "examples/heating/README.md"
+K = 273.15
+SMALL = HEAT + "small/"
+WLF = None
+
+
+def wlf_constants():
+    global WLF
+    if WLF is None:
+        WLF = wlf.potentials(path("potentials/ps_110C_r1.5um.lmp"))
+    return WLF
+
+
+def inv_shift(T_C):
+    w = wlf_constants()
+    return float(wlf.inverse_shift(T_C + K, w["ps_Tref"], w["ps_C1"], w["ps_C2"]))
+
+
+def tau_s(T_C):
+    return wlf_constants()["ps_tau1"] / inv_shift(T_C)
+
+
+def t_eq(T_hold, part, hold=20.0, T_start=90.0):
+    """equivalent time at 110 C of a part (ramp, hold, quench) of the protocol"""
+    p = wlf.Protocol(T_start + K, T_hold + K, hold, wlf=wlf_constants())
+    marks = {"ramp": (0.0, p.t_ramp), "hold": (p.t_ramp, p.t_q), "quench": (p.t_q, p.t_end),
+             "to quench": (0.0, p.t_q)}
+    a, b = marks[part]
+    return p.equivalent_time(b) - p.equivalent_time(a)
+
+
+def series(T, hold, col):
+    return value(SERIES, col, T_hold_C=T, hold_s=hold)
+
+
+def series_row(T, hold):
+    cols = ["t_eq_110C_s", "x_over_rp", "x_over_rp_110C_at_t_eq", "deltap_over_rp",
+            "thickness_change_pct", "thickness_change_pct_110C_at_t_eq", "solid_fraction", "coordination"]
+    figs = [(lambda c=c: series(T, hold, c)) for c in cols]
+    if T == 110 and hold == 180:    # no isothermal layer beyond 180 s: "(beyond its 180 s)"
+        figs[2] = None
+        del figs[5]
+    return (f"| {T} | {hold} |", *figs)
+
+
+def small(case):
+    return SMALL + f"small_{case}.csv"
+
+
+def small_lag(case, t, col="T_mean_C"):
+    return at(small(case), t, "T_stage_C") - at(small(case), t, col)
+
+
+def last(rel, col):
+    return column(rel, col)[-1]
+
+
+def small_row(label, case):
+    rel = small(case)
+    return (f"| {label} |",
+            lambda: small_lag(case, 20), lambda: small_lag(case, 80),
+            lambda: small_lag(case, 20, "T_top_C"), lambda: small_lag(case, 80, "T_top_C"),
+            lambda: last(rel, "x_over_rp"), lambda: last(rel, "deltap_over_rp"),
+            lambda: 100 * (last(rel, "thickness_m") / column(rel, "thickness_m")[0] - 1))
+
+
+def shortfall(case):
+    """how far delta_p of a conduction run falls short of the stage mode's (%)"""
+    return 100 * (1 - last(small(case), "deltap_over_rp") / last(small("stage"), "deltap_over_rp"))
+
+
+START70 = HEAT + "heating_T110_hold20_start70.csv"
+HOLD20 = HEAT + "heating_T110_hold20.csv"
+
+
+def on_reaching(rel, T_C, col):
+    ts = column(rel, "T_stage_C")
+    return column(rel, col)[ts.index(T_C)]
+
+
+claims(
+    H,
+    ("1.15 million steps in [[36]] min of loop time on one rank.", lambda: minutes(loop_time(LOG_HEAT))),
+    ("`log.15Dec26.heating_T100.g++.1` is the log of the 100 °C case of the series: [[1.15]] million steps",
+     lambda: steps(LOG_HEAT) / 1e6),
+    ("The 100 °C case ran at [[529]] steps/s on its rank", lambda: steps(LOG_HEAT) / loop_time(LOG_HEAT)),
+    ("So the ramp adds [[8.5]] s at 110 °C, [[43]] % of a 20 s hold, and the quench [[2]] %.",
+     lambda: t_eq(110, "ramp"), lambda: 100 * t_eq(110, "ramp") / 20.0,
+     lambda: 100 * t_eq(110, "quench") / 20.0),
+    ("a_T) from 50 to 90 °C = [[7.6e-6]] s at 110 °C, [[3e-7]] of the 110 °C case's [[28.9]] s",
+     lambda: wlf.Protocol(323.15, 363.15, 0.0, wlf=wlf_constants()).equivalent_time(160.0),
+     lambda: wlf.Protocol(323.15, 363.15, 0.0, wlf=wlf_constants()).equivalent_time(160.0)
+     / series(110, 20, "t_eq_110C_s"),
+     lambda: series(110, 20, "t_eq_110C_s")),
+    ("Its δ_p/r_p on reaching 90 °C is [[1.1e-8]], [[3e-7]] of its final [[0.0426]]: no sintering is lost "
+     "below 90 °C.", lambda: on_reaching(START70, 90.0, "deltap_over_rp"),
+     lambda: on_reaching(START70, 90.0, "deltap_over_rp") / last(START70, "deltap_over_rp"),
+     lambda: last(START70, "deltap_over_rp")),
+    ("The quenched layer differs from the 90 °C start by +[[0.65]] % in x/r_p ([[0.2069]] against [[0.2056]]) "
+     "and +[[1.2]] % in δ_p/r_p.",
+     lambda: 100 * (last(START70, "x_over_rp") / last(HOLD20, "x_over_rp") - 1),
+     lambda: last(START70, "x_over_rp"), lambda: last(HOLD20, "x_over_rp"),
+     lambda: 100 * (last(START70, "deltap_over_rp") / last(HOLD20, "deltap_over_rp") - 1)),
+    ("adhesion pulled [[680]] more contacts shut ([[5813]] at 90 °C against [[5133]]), and they then sintered "
+     "too ([[6352]] contacts against [[6297]] at the end).",
+     lambda: on_reaching(START70, 90.0, "contacts") - at(N1, 0, "contacts"),
+     lambda: on_reaching(START70, 90.0, "contacts"), lambda: at(N1, 0, "contacts"),
+     lambda: last(START70, "contacts"), lambda: last(HOLD20, "contacts")),
+    ("δ_p/r_p grows by [[1.5]] % after the 20 s hold ([[0.04147]] → [[0.04208]]). The equivalent times "
+     "predict that: [[0.43]] s of [[28.5]] s.",
+     lambda: 100 * (last(HOLD20, "deltap_over_rp") / column(HOLD20, "deltap_over_rp")[0] - 1),
+     lambda: column(HOLD20, "deltap_over_rp")[0], lambda: last(HOLD20, "deltap_over_rp"),
+     lambda: t_eq(110, "quench"), lambda: t_eq(110, "to quench")),
+    ("short against the ramp: [[0.523]] / [[0.156]] = [[3.35]] for S = 100 / 30.",
+     lambda: small_lag("conduction_S100", 20), lambda: small_lag("conduction_S30", 20),
+     lambda: small_lag("conduction_S100", 20) / small_lag("conduction_S30", 20)),
+    ("Its δ_p falls short of the stage mode by [[0.8]] % at S = 30 and [[2.4]] % at S = 100",
+     lambda: shortfall("conduction_S30"), lambda: shortfall("conduction_S100")),
+    ("At 90 and 95 °C the layer does not sinter: δ_p/r_p < 1e-5 after 180 s, since τ_s is [[3.4e8]] and "
+     "[[4.3e6]] s there. At 100 °C a 180 s hold sinters as much as [[1]] s at 110 °C. At 105 °C it is [[17]] s, "
+     "and at 110 °C [[189]] s.", lambda: tau_s(90), lambda: tau_s(95), lambda: series(100, 180, "t_eq_110C_s"),
+     lambda: series(105, 180, "t_eq_110C_s"), lambda: series(110, 180, "t_eq_110C_s")),
+    ("Where the layer sinters, the two agree to within [[0.5]]–[[3.6]] %",
+     lambda: min(abs(100 * (series(T, h, "x_over_rp") / series(T, h, "x_over_rp_110C_at_t_eq") - 1))
+                 for T in (105, 110) for h in (20, 60, 180) if (T, h) != (110, 180)),
+     lambda: max(abs(100 * (series(T, h, "x_over_rp") / series(T, h, "x_over_rp_110C_at_t_eq") - 1))
+                 for T in (105, 110) for h in (20, 60, 180) if (T, h) != (110, 180))),
+    ("Below 100 °C x/r_p still rises, from [[0.0348]] to [[0.038]], with no sintering.",
+     lambda: series(90, 20, "x_over_rp_110C_at_t_eq"), lambda: series(90, 180, "x_over_rp")),
+    ("(coordination [[4.71]] → [[5.6]] over the 180 s at 90 °C)",
+     lambda: at(HEAT + "heating_T90.csv", 0, "coordination"), lambda: series(90, 180, "coordination")),
+    ("The simulated layer loses at most [[11.1]] % (110 °C, 180 s), [[6.3]] % after 60 s, and nothing below "
+     "100 °C.", lambda: -series(110, 180, "thickness_change_pct"), lambda: -series(110, 60, "thickness_change_pct")),
+    ("the film held by its substrate is [[11.57]] % thinner and the free one [[11.65]] %.",
+     lambda: -100 * ctl("layer_n1_substrate", 180, "thickness_change"),
+     lambda: -100 * ctl("layer_n1", 180, "thickness_change")),
+)
+rows(
+    H,
+    ("| 1/a_T (rate / rate at 110 °C) |", *[(lambda T=T: inv_shift(T)) for T in (90, 95, 100, 105, 110)]),
+    ("| τ_s (s) |", *[(lambda T=T: tau_s(T)) for T in (90, 95, 100, 105, 110)]),
+    *[(f"| {T} °C |", lambda T=T: t_eq(T, "ramp"), lambda T=T: t_eq(T, "hold"),
+       lambda T=T: t_eq(T, "hold", hold=180.0), lambda T=T: t_eq(T, "quench")) for T in (110, 105, 100, 95)],
+    ("| stage |", lambda: small_lag("stage", 20), lambda: small_lag("stage", 20, "T_top_C"),
+     *small_row("stage", "stage")[5:]),
+    *[small_row(f"conduction, S = {label}", f"conduction_S{S}")
+      for label, S in (("30", 30), ("100", 100), ("1000", 1000), ("10 000", 10000))],
+    *[series_row(T, h) for T in (90, 95, 100, 105, 110) for h in (20, 60, 180)],
 )
 
 # ---- the check ----------------------------------------------------------------------
