@@ -275,11 +275,18 @@ class TableRow:
     "| (d) substrate | 20 |"); the figures are the numbers of the cells after it,
     left to right (the statement is the row as the doc writes it)"""
 
-    def __init__(self, prefix):
-        self.prefix = prefix
+    def __init__(self, prefix, after=None):
+        self.prefix, self.after = prefix, after
 
     def text(self, doc_text, nfigures):
-        lines = [ln.strip() for ln in doc_text.splitlines() if ln.strip().startswith(self.prefix)]
+        lines = doc_text.splitlines()
+        if self.after is not None:    # the first such row after the line holding AFTER
+            start = next((i for i, ln in enumerate(lines) if self.after in ln), None)
+            if start is None:
+                raise LookupError(f"no line holds {self.after!r}")
+            lines = [ln.strip() for ln in lines[start:] if ln.strip().startswith(self.prefix)][:1]
+        else:
+            lines = [ln.strip() for ln in lines if ln.strip().startswith(self.prefix)]
         if len(lines) != 1:
             raise LookupError(f"{len(lines)} rows begin with {self.prefix!r}")
         rest = lines[0][len(self.prefix):]
@@ -298,7 +305,10 @@ def rows(doc, *items):
     """claims on table rows: (prefix, figure, figure, ...), None for a number of the row
     that no reference file gives (left unchecked)"""
     for prefix, *figures in items:
-        CLAIMS.append((doc, TableRow(prefix), figures))
+        after = None
+        if isinstance(prefix, tuple):    # (prefix, a text of a line above the table)
+            prefix, after = prefix
+        CLAIMS.append((doc, TableRow(prefix, after), figures))
 
 
 claims(
@@ -835,6 +845,196 @@ rows(
     *[small_row(f"conduction, S = {label}", f"conduction_S{S}")
       for label, S in (("30", 30), ("100", 100), ("1000", 1000), ("10 000", 10000))],
     *[series_row(T, h) for T in (90, 95, 100, 105, 110) for h in (20, 60, 180)],
+)
+
+# indentation (examples/indentation)
+I = "examples/indentation/README.md"
+IREF = "examples/indentation/reference/"
+CASES = IREF + "convergence/cases.csv"
+LOAD02 = IREF + "load_0.2mN/indentation.csv"
+HOT = IREF + "hot/indentation.csv"
+LOG_HOT = IREF + "hot/log.15Dec26.indent_ts180.g++.2"
+COMBI = IREF + "combined/"
+
+
+def ind(rel, t, col, tcol="t_s_s"):
+    return value(rel, col, **{tcol: t})
+
+
+def z_s(t):
+    """the top surface of a force-depth file's header (µm)"""
+    return comment(IREF + f"ts{t}_fd.txt", r"z_s = ([0-9.e+-]+) m") * 1e6
+
+
+def main_row(t):
+    figs = [lambda: z_s(t), lambda: ind(INDENT, t, "P_max_N") * 1e6, lambda: ind(INDENT, t, "h_max_m") * 1e6,
+            lambda: ind(INDENT, t, "h_r_m") * 1e6, lambda: ind(INDENT, t, "recovered"), None,
+            lambda: ind(INDENT, t, "S_N_per_m"), lambda: ind(INDENT, t, "E_red_Pa") / 1e6,
+            lambda: ind(INDENT, t, "E_red_over_ref")]
+    if t == 0:    # gave way: the force held is the hold target, no fit
+        figs = [figs[0], None, figs[2], figs[3], figs[4], None]
+    return (f"| {t} | ", *figs)
+
+
+def case(name, t, col):
+    return value(CASES, col, case=name, t_s_s=t)
+
+
+def case_row(label, name):
+    e = lambda t: case(name, t, "E_red_Pa") / 1e6  # noqa: E731
+    figs = [lambda: e(20), None, lambda: e(180), None, lambda: e(180) / e(20),
+            lambda: case(name, 20, "recovered"), lambda: case(name, 180, "recovered")]
+    if name != "base":    # the change against the series, in %
+        figs[1] = lambda: 100 * (e(20) / case("base", 20, "E_red_Pa") * 1e6 - 1)
+        figs[3] = lambda: 100 * (e(180) / case("base", 180, "E_red_Pa") * 1e6 - 1)
+    else:
+        figs = [figs[0], figs[2], figs[4], figs[5], figs[6]]
+    return (label, *figs)
+
+
+def control_row(label, name):
+    return (label, lambda: case(name, 60, "h_max_m") * 1e6, lambda: case(name, 60, "recovered"),
+            lambda: case(name, 60, "E_red_Pa") / 1e6)
+
+
+def site(name, t):
+    """E_red (MPa) of a site of the n = 1 series (the centre: the series itself)"""
+    return (ind(INDENT, t, "E_red_Pa") if name == "centre" else case(name, t, "E_red_Pa")) / 1e6
+
+
+def comb(name, t, col="E_red_Pa"):
+    return ind(COMBI + f"indentation_{name}.csv", t, col)
+
+
+def comb_e(name, t):
+    return comb(name, t) / 1e6
+
+
+SITES1 = ("centre", "site_x", "site_y")
+SITESC = ("centre", "site_x", "site_y")
+
+
+def mean(xs):
+    xs = list(xs)
+    return sum(xs) / len(xs)
+
+
+claims(
+    I,
+    ("(t_s = 60 s: [[90]] s of loop time on 2 ranks, `log.15Dec26.indent_ts60.g++.2`)",
+     lambda: loop_time(LOG_INDENT)),
+    ("(t_s = 180 s: [[19]] s of loop time on 2 ranks,", lambda: loop_time(LOG_HOT)),
+    ("The power-law exponent of the fits is m = [[1.2]]–[[1.4]] from 40 s on ([[4.9]] at 20 s).",
+     lambda: min(ind(INDENT, t, "m") for t in (40, 60, 90, 120, 180)),
+     lambda: max(ind(INDENT, t, "m") for t in (40, 60, 90, 120, 180)), lambda: ind(INDENT, 20, "m")),
+    ("| E_red(180 s) / E_red(20 s) | **[[1.69]]** at the centre, [[1.46]]–[[2.06]] over three sites (the 110 °C "
+     "law: [[1.31]]) | up to 6 |", lambda: ind(INDENT, 180, "E_red_over_ref"),
+     lambda: site("site_x", 180) / site("site_x", 20), lambda: site("site_y", 180) / site("site_y", 20),
+     lambda: ind(HOT, 180, "E_red_over_first")),
+    ("| recovered fraction after 60 s | **[[0.32]]** |", lambda: ind(INDENT, 60, "recovered")),
+    ("| E_red | [[159]]–[[273]] MPa | – |",
+     lambda: min(ind(INDENT, t, "E_red_Pa") for t in (20, 40, 60, 90, 120, 180)) / 1e6,
+     lambda: max(ind(INDENT, t, "E_red_Pa") for t in (20, 40, 60, 90, 120, 180)) / 1e6),
+    ("(E_red [[162]] → [[273]] MPa against [[42]] → [[55]] MPa; ×[[1.69]] against ×[[1.31]])",
+     lambda: ind(INDENT, 20, "E_red_Pa") / 1e6, lambda: ind(INDENT, 180, "E_red_Pa") / 1e6,
+     lambda: ind(HOT, 20, "E_red_Pa") / 1e6, lambda: ind(HOT, 180, "E_red_Pa") / 1e6,
+     lambda: ind(INDENT, 180, "E_red_over_ref"), lambda: ind(HOT, 180, "E_red_over_first")),
+    ("the ratio is [[1.5]]–[[2.1]], not 4–8, and the 60 s film recovers [[32]] % of its depth",
+     lambda: site("site_x", 180) / site("site_x", 20), lambda: site("site_y", 180) / site("site_y", 20),
+     lambda: 100 * ind(INDENT, 60, "recovered")),
+    ("the layer recovers [[97]] % of its depth at 20 s and at 180 s, and E_red rises from [[94.2]] to [[219.8]] "
+     "MPa: a ratio of **[[2.33]]**.",
+     lambda: 100 * case("elastic_20_180", 20, "recovered"),
+     lambda: case("elastic_20_180", 20, "E_red_Pa") / 1e6, lambda: case("elastic_20_180", 180, "E_red_Pa") / 1e6,
+     lambda: case("elastic_20_180", 180, "E_red_Pa") / case("elastic_20_180", 20, "E_red_Pa")),
+    ("The ratio rises from [[1.69]] to [[2.76]] as the load falls five-fold",
+     lambda: ind(INDENT, 180, "E_red_over_ref"), lambda: ind(LOAD02, 180, "E_red_over_ref")),
+    ("over three sites of the same layer it is [[162]]–[[206]] MPa at 20 s and [[256]]–[[423]] MPa at 180 s, and "
+     "the ratio [[1.46]]–[[2.06]] ([[1.75]] for the means of the three sites).",
+     lambda: min(site(n, 20) for n in SITES1), lambda: max(site(n, 20) for n in SITES1),
+     lambda: min(site(n, 180) for n in SITES1), lambda: max(site(n, 180) for n in SITES1),
+     lambda: site("site_x", 180) / site("site_x", 20), lambda: site("site_y", 180) / site("site_y", 20),
+     lambda: mean(site(n, 180) for n in SITES1) / mean(site(n, 20) for n in SITES1)),
+    ("gives [[260]] and [[467]] MPa (ratio [[1.80]])",
+     lambda: case("box_60um", 20, "E_red_Pa") / 1e6, lambda: case("box_60um", 180, "E_red_Pa") / 1e6,
+     lambda: case("box_60um", 180, "E_red_Pa") / case("box_60um", 20, "E_red_Pa")),
+    ("The recovered fraction is steadier: [[0.21]]–[[0.25]] at 20 s and [[0.38]]–[[0.46]] at 180 s.",
+     lambda: min(case(n, 20, "recovered") for n in ("base", "site_x", "site_y")),
+     lambda: max(case(n, 20, "recovered") for n in ("base", "site_x", "site_y")),
+     lambda: min(case(n, 180, "recovered") for n in ("base", "site_x", "site_y")),
+     lambda: max(case(n, 180, "recovered") for n in ("base", "site_x", "site_y"))),
+    ("At the other t_s, m is [[3.4]]–[[7.6]].",
+     lambda: min(ind(HOT, t, "m") for t in (20, 40, 90, 180)),
+     lambda: max(ind(HOT, t, "m") for t in (20, 40, 90, 180))),
+    ("The layer does harden: the force at 2 µm depth rises by [[2.5]] times ([[152]] to [[385]] µN)",
+     lambda: ind(HOT, 180, "P_max_N") / ind(HOT, 20, "P_max_N"), lambda: ind(HOT, 20, "P_max_N") * 1e6,
+     lambda: ind(HOT, 180, "P_max_N") * 1e6),
+    ("- At 20 s the necks are 50 % larger, the tip goes [[19]] % less deep at 1 mN, but E_red is the same within "
+     "the sites' scatter (means [[186]] against [[181]] MPa).",
+     lambda: 100 * (1 - comb("centre", 20, "h_max_m") / ind(INDENT, 20, "h_max_m")),
+     lambda: mean(comb_e(n, 20) for n in ("centre", "site_x", "site_y")),
+     lambda: mean(site(n, 20) for n in SITES1)),
+    ("- At 180 s E_red is lower at every site (means [[222]] against [[318]] MPa), and the tip goes deeper: "
+     "E_red(t_s) rises by [[1.19]] (means) instead of [[1.75]].",
+     lambda: mean(comb_e(n, 180) for n in ("centre", "site_x", "site_y")),
+     lambda: mean(site(n, 180) for n in SITES1),
+     lambda: mean(comb_e(n, 180) for n in ("centre", "site_x", "site_y"))
+     / mean(comb_e(n, 20) for n in ("centre", "site_x", "site_y")),
+     lambda: mean(site(n, 180) for n in SITES1) / mean(site(n, 20) for n in SITES1)),
+    ("- Growth changes E_red by [[2]] %, −[[1]] % and +[[14]] % at 20, 60 and 120 s (one site)",
+     lambda: 100 * (comb_e("growth_centre", 20) / comb_e("centre", 20) - 1),
+     lambda: 100 * (1 - comb_e("growth_centre", 60) / comb_e("centre", 60)),
+     lambda: 100 * (comb_e("growth_centre", 120) / comb_e("centre", 120) - 1)),
+)
+hot_row = lambda t: ((f"| {t} |", "### Results (t_s = 20–180 s, 2 µm depth"), None,  # noqa: E731
+                     lambda: ind(HOT, t, "P_max_N") * 1e6, lambda: ind(HOT, t, "S_N_per_m"),
+                     lambda: ind(HOT, t, "h_c_m") * 1e6, lambda: ind(HOT, t, "E_red_Pa") / 1e6,
+                     lambda: ind(HOT, t, "E_red_over_first"))
+load_row = lambda t: ((f"| {t} |", "At a fifth of the load"), None if t == 0 else  # noqa: E731
+                      (lambda: ind(LOAD02, t, "P_max_N") * 1e6),
+                      lambda: ind(LOAD02, t, "h_max_m") * 1e6, lambda: ind(LOAD02, t, "recovered"),
+                      *([] if t == 0 else [lambda: ind(LOAD02, t, "E_red_Pa") / 1e6,
+                                           lambda: ind(LOAD02, t, "E_red_over_ref")]))
+rows(
+    I,
+    *[((f"| {t} |", "### Results (P_max = 1 mN"), *main_row(t)[1:]) for t in (0, 20, 40, 60, 90, 120, 180)],
+    *[hot_row(t) for t in (20, 40, 60, 90, 120, 180)],
+    *[load_row(t) for t in (0, 20, 60, 180)],
+    case_row("| the series (200 µN/s, dt = 2e-4 s, τ = 0.05 s) |", "base"),
+    case_row("| rate halved, 100 µN/s |", "rate_half"),
+    case_row("| time step halved, 1e-4 s |", "dt_half"),
+    case_row("| servo time halved, 0.025 s |", "servo_half"),
+    case_row("| tip contacts 4 times stiffer (tip E = 12 GPa) |", "tip_E_x4"),
+    case_row("| another site, 22.5 µm along x |", "site_x"),
+    case_row("| another site, 22.5 µm along y |", "site_y"),
+    case_row("| the paper's 60 µm layer (2178 particles, another packing) |", "box_60um"),
+    control_row("| the model |", "base"),
+    control_row("| no contact pressure limit (p_y → ∞) |", "no_yield_60"),
+    control_row("| bonds never fail (σ_b → ∞: no breaking, shear or bending slip of a bond) |", "no_break_60"),
+    control_row("| no bending stiffness (no *rolling neck*) |", "no_rolling_60"),
+    control_row("| no pressure limit, and bonds never fail |", "elastic_60"),
+    ("| kcrit = 16 k1 = 1600 N/m |", *[(lambda t=t: ind(IREF + "hot/indentation_kcrit1600.csv", t, "E_red_Pa") / 1e6)
+                                      for t in (20, 180)],
+     lambda: ind(IREF + "hot/indentation_kcrit1600.csv", 180, "E_red_over_first")),
+    ("| φ = 0.1 |", *[(lambda t=t: ind(IREF + "hot/indentation_phi0.1.csv", t, "E_red_Pa") / 1e6) for t in (20, 180)],
+     lambda: ind(IREF + "hot/indentation_phi0.1.csv", 180, "E_red_over_first")),
+    ("| f_a × 2 = 4.38e-7 N |", *[(lambda t=t: ind(IREF + "hot/indentation_fa2.csv", t, "E_red_Pa") / 1e6)
+                                        for t in (20, 180)],
+     lambda: ind(IREF + "hot/indentation_fa2.csv", 180, "E_red_over_first")),
+    ("| the same with the model's step (the table above) |", lambda: ind(HOT, 20, "E_red_Pa") / 1e6,
+     lambda: ind(HOT, 180, "E_red_Pa") / 1e6, lambda: ind(HOT, 180, "E_red_over_first")),
+    ("| n = 1, centre / x / y (the series, convergence table) |",
+     *[(lambda n=n: site(n, 20)) for n in SITES1], lambda: site("centre", 60), lambda: site("centre", 120),
+     *[(lambda n=n: site(n, 180)) for n in SITES1],
+     *[(lambda n=n: site(n, 180) / site(n, 20)) for n in SITES1]),
+    ("| combined, centre / x / y |", *[(lambda n=n: comb_e(n, 20)) for n in SITESC],
+     lambda: comb_e("centre", 60), lambda: comb_e("centre", 120),
+     *[(lambda n=n: comb_e(n, 180)) for n in SITESC],
+     *[(lambda n=n: comb_e(n, 180) / comb_e(n, 20)) for n in SITESC]),
+    ("| combined with growth, centre |", *[(lambda t=t: comb_e("growth_centre", t)) for t in (20, 60, 120)]),
+    ("| depth at 1 mN (µm), n = 1 / combined, centre |",
+     *[f for t in (20, 60, 120, 180) for f in (lambda t=t: ind(INDENT, t, "h_max_m") * 1e6,
+                                               lambda t=t: comb("centre", t, "h_max_m") * 1e6)]),
 )
 
 # ---- the check ----------------------------------------------------------------------
