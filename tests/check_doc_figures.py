@@ -1037,6 +1037,126 @@ rows(
                                                lambda t=t: comb("centre", t, "h_max_m") * 1e6)]),
 )
 
+# the size series (examples/size)
+S = "examples/size/README.md"
+SREF = "examples/size/reference/"
+RADII = (0.25, 0.5, 0.75, 1.5, 2)
+TEMPS = (90, 95, 100, 105, 110)
+
+
+def sz(r, T, col, rel=SIZE):
+    return value(rel, col, r_um=r, T_C=T)
+
+
+def sp(T, r, col, rel=SPLIT):
+    return value(rel, col, T_C=T, r_um=r)
+
+
+def ered_row(r):
+    figs = []
+    for T in TEMPS:
+        n = sz(r, T, "sites_carried")
+        if n == 0:
+            continue
+        figs.append(lambda T=T: sz(r, T, "E_red_MPa"))
+        if not math.isnan(sz(r, T, "E_red_sd_MPa")):
+            figs.append(lambda T=T: sz(r, T, "E_red_sd_MPa"))
+        figs.append(lambda T=T: sz(r, T, "sites_carried"))
+    return ((f"| {r:g} µm |", "E_red after 60 s (MPa"), *figs)
+
+
+def thinning(r):
+    """thickness change from 90 to 110 C (%)"""
+    return 100 * (sz(r, 110, "thickness_over_d") / sz(r, 90, "thickness_over_d") - 1)
+
+
+def split_row(T, r):
+    prefix = f"| {T} °C | {r:g} |" if r == 0.25 else f"| | {r:g} |"
+    figs = [lambda: sp(T, r, "surface_area"), lambda: sp(T, r, "viscous_area"), lambda: sp(T, r, "ratio")]
+    figs.append(None if T == 105 else (lambda: sp(T, r, "dp_surface_over_phi")))
+    return ((prefix, f"| {T} °C | 0.25 |"), *figs)
+
+
+def viscous_share(r):
+    """the viscous part of the neck area at 110 C (%)"""
+    return 100 * sp(110, r, "viscous_area") / sp(110, r, "x_total") ** 2
+
+
+def exponent(col):
+    """the power of r in a neck area at 105 C, from 0.25 to 2 um"""
+    return math.log(sp(105, 2, col) / sp(105, 0.25, col)) / math.log(8.0)
+
+
+CONV = SREF + "convergence/"
+
+
+def conv_row(label, size_rel, split_rel):
+    figs = [lambda: sz(1.5, 105, "x_over_rp", size_rel), lambda: sz(1.5, 110, "x_over_rp", size_rel),
+            lambda: sp(105, 1.5, "ratio", split_rel), lambda: sp(110, 1.5, "ratio", split_rel),
+            lambda: sp(110, 1.5, "dp_surface_over_phi", split_rel),
+            lambda: sz(1.5, 105, "E_red_MPa", size_rel), lambda: sz(1.5, 105, "E_red_sd_MPa", size_rel)]
+    if size_rel != SIZE:
+        figs.append(lambda: 100 * (sz(1.5, 105, "E_red_MPa", size_rel) / sz(1.5, 105, "E_red_MPa") - 1))
+    figs += [lambda: sz(1.5, 110, "E_red_MPa", size_rel), lambda: sz(1.5, 110, "E_red_sd_MPa", size_rel)]
+    if size_rel != SIZE:
+        figs.append(lambda: 100 * (sz(1.5, 110, "E_red_MPa", size_rel) / sz(1.5, 110, "E_red_MPa") - 1))
+    return (label, *figs)
+
+
+claims(
+    S,
+    ("110 °C: [[2.4]] min of loop time on one rank", lambda: minutes(loop_time(LOG_SIZE))),
+    ("At 110 °C, E_red is [[1.3]]–[[2.7]] times that at 105 °C for every radius.",
+     lambda: min(sz(r, 110, "E_red_MPa") / sz(r, 105, "E_red_MPa") for r in RADII),
+     lambda: max(sz(r, 110, "E_red_MPa") / sz(r, 105, "E_red_MPa") for r in RADII)),
+    ("(JKR necks of [[0.04]]–[[0.11]] r_p)",
+     lambda: min(sz(r, T, "x_over_rp") for r in RADII for T in (90, 95, 100)),
+     lambda: max(sz(r, T, "x_over_rp") for r in RADII for T in (90, 95, 100))),
+    ("at 110 °C, 0.25–0.75 µm give [[446]]–[[493]] MPa and 1.5 and 2 µm give [[341]] and [[250]] MPa, a factor "
+     "[[1.3]]–[[2.0]].",
+     lambda: min(sz(r, 110, "E_red_MPa") for r in (0.25, 0.5, 0.75)),
+     lambda: max(sz(r, 110, "E_red_MPa") for r in (0.25, 0.5, 0.75)),
+     lambda: sz(1.5, 110, "E_red_MPa"), lambda: sz(2, 110, "E_red_MPa"),
+     lambda: min(sz(r, 110, "E_red_MPa") for r in (0.25, 0.5, 0.75)) / sz(1.5, 110, "E_red_MPa"),
+     lambda: max(sz(r, 110, "E_red_MPa") for r in (0.25, 0.5, 0.75)) / sz(2, 110, "E_red_MPa")),
+    ("those of 1.5 and 2 µm to [[0.67]] and [[0.49]] of it.",
+     lambda: sp(110, 1.5, "dp_surface_over_phi"), lambda: sp(110, 2, "dp_surface_over_phi")),
+    ("(x/r_p [[0.081]] against [[0.041]])", lambda: sz(0.25, 90, "x_over_rp"), lambda: sz(2, 90, "x_over_rp")),
+    ("At 105 °C the site scatter (sd [[9]]–[[38]] %)",
+     lambda: min(100 * sz(r, 105, "E_red_sd_MPa") / sz(r, 105, "E_red_MPa") for r in RADII),
+     lambda: max(100 * sz(r, 105, "E_red_sd_MPa") / sz(r, 105, "E_red_MPa") for r in RADII)),
+    ("the layer thins by [[11]]–[[16]] % from 90 to 110 °C",
+     lambda: min(-thinning(r) for r in RADII), lambda: max(-thinning(r) for r in RADII)),
+    ("With the modulus after the 60 s hold, 4.4 MPa, it is [[0.447]] µm.",
+     lambda: comment(SPLIT, r"Mazur's r_crit at E\(110 C, 60 s\) = ([0-9.]+) um")),
+    ("- **Equal parts at r = [[0.42]] µm (105 °C); none in 0.25–2 µm at 110 °C**",
+     lambda: comment(SPLIT, r"105 C: surface = viscous at r = ([0-9.]+) um")),
+    ("(JKR; measured exponent −[[0.66]] from 0.25 to 2 µm)", lambda: -exponent("surface_area")),
+    ("(Frenkel; measured −[[0.86]], the layer's contacts carry more than f_a)", lambda: -exponent("viscous_area")),
+    ("(δ_sf/r [[0.0325]] against the measured neck area [[0.0320]] at 0.25 µm)",
+     lambda: sp(105, 0.25, "delta_sf_over_r"), lambda: sp(105, 0.25, "surface_area")),
+    ("at 110 °C the contacts of r ≤ 0.75 µm reach [[95]] % of the fully sintered plastic overlap",
+     lambda: 100 * min(sp(110, r, "dp_surface_over_phi") for r in (0.25, 0.5, 0.75))),
+    ("viscous sintering adds almost nothing ([[1]]–[[1.5]] % of the neck area); those of 1.5 and 2 µm reach "
+     "[[67]] and [[49]] % of it, and viscous sintering adds [[16]]–[[23]] %.",
+     lambda: min(viscous_share(r) for r in (0.25, 0.5, 0.75)),
+     lambda: max(viscous_share(r) for r in (0.25, 0.5, 0.75)),
+     lambda: 100 * sp(110, 1.5, "dp_surface_over_phi"), lambda: 100 * sp(110, 2, "dp_surface_over_phi"),
+     lambda: viscous_share(1.5), lambda: viscous_share(2)),
+    ("For a free pair the generator puts it at [[0.60]] µm",
+     lambda: comment(SPLIT, r"surface forces alone below ([0-9.]+) um")),
+)
+rows(
+    S,
+    *[ered_row(r) for r in RADII],
+    *[((f"| {r:g} µm |", "Mean neck radius x/r_p after the quench"),
+       *[(lambda T=T, r=r: sz(r, T, "x_over_rp")) for T in TEMPS], lambda r=r: thinning(r)) for r in RADII],
+    *[split_row(T, r) for T in (105, 110) for r in RADII],
+    conv_row("| 1000 particles, t_c = 10 ms (the series) |", SIZE, SPLIT),
+    conv_row("| 2000 particles (box ×√2) |", CONV + "n2000_size.csv", CONV + "n2000_split.csv"),
+    conv_row("| t_c = 5 ms (dt / 2, mass / 4) |", CONV + "tc5ms_size.csv", CONV + "tc5ms_split.csv"),
+)
+
 # ---- the check ----------------------------------------------------------------------
 
 NUMBER_IN = re.compile(r"(?<![\w.])[+\-−]?\d+(?:\.\d+)?(?:e[+\-−]?\d+)?(?![\w.])")
