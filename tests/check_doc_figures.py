@@ -13,8 +13,14 @@ decimal; 3.4e8: two significant digits; 5133: an integer; a sign when the doc wr
 one). Nothing is hard-coded but the statement: every value comes from a CSV file or
 a LAMMPS log of the repository.
 
-To cover another doc, add its claims to CLAIMS (one block per file, the helpers
-below read CSV files, LAMMPS logs and benchmark tables).
+A table row is claimed by its first cells instead (rows(): "| (d) substrate | 20 |"
+and one function per number after them, None for a number no file gives); the row
+as the doc writes it is then the statement.
+
+To cover another doc, add a block of claims() or rows() for it; the helpers below
+read CSV files (at: a sampled time only, no interpolation), the thermo lines,
+timing tables and loop times of LAMMPS logs, benchmark tables, and the project's
+own formulas (tools/frenkel.py, tools/wlf.py).
 """
 import csv
 import math
@@ -1157,6 +1163,41 @@ rows(
     conv_row("| t_c = 5 ms (dt / 2, mass / 4) |", CONV + "tc5ms_size.csv", CONV + "tc5ms_split.csv"),
 )
 
+# doc pages
+def transition(tau_s=666.0, tau_a=396000.0, n_a=3.0):
+    """delta_p/r_p at which the adhesion-driven rate of a free pair falls to the viscous
+    one, (x)^(n_a - 1) = tau_s / (n_a tau_a), and the time the pair takes to get there
+    (the closed form of doc/gran_sub_mod_sinter_combined.rst)"""
+    x = (tau_s / (n_a * tau_a)) ** (1.0 / (n_a - 1.0))
+    A, B = 1.0 / (3.0 * tau_a), 1.0 / tau_s
+    return x, x * tau_s - math.sqrt(A / B**3) * math.atan(x * math.sqrt(B / A))
+
+
+claims(
+    "doc/gran_sub_mod_sinter.rst",
+    ("the timing ratio was [[0.91]]--1.05, and the instruction count ratio is [[1.14]].",
+     lambda: bench(BENCH, "ratio sinter / hooke (pair granular)"),
+     lambda: bench(BENCH, "instructions in Pair, sinter / hooke (callgrind)")),
+)
+claims(
+    "doc/gran_sub_mod_sinter_wlf.rst",
+    ("the Pair time is [[1.07]] times that of *sinter*",
+     lambda: bench(BENCH_C, "ratio sinter/wlf / sinter (uniform temperature, heat none)")),
+    (":math:`\\tau_s` is then [[3.4e8]] s at 90 C, [[1.3e5]] s at 100 C and [[7.3e3]] s at 105 C.",
+     lambda: tau_s(90), lambda: tau_s(100), lambda: tau_s(105)),
+    ("(at 90 C it is [[2e-6]] of that at 110 C)", lambda: inv_shift(90)),
+)
+claims(
+    "doc/gran_sub_mod_sinter_combined.rst",
+    (":math:`\\delta_p / r_p = [[0.024]]` (:math:`x/r_p \\approx 0.16`), which a free pair reaches after [[3.4]] s",
+     lambda: transition()[0], lambda: transition()[1]),
+)
+claims(
+    L,
+    ("For a free pair, the adhesion-driven rate falls below the viscous one at δ_p/r_p = [[0.024]], after "
+     "[[3.4]] s", lambda: transition()[0], lambda: transition()[1]),
+)
+
 # ---- the check ----------------------------------------------------------------------
 
 NUMBER_IN = re.compile(r"(?<![\w.])[+\-−]?\d+(?:\.\d+)?(?:e[+\-−]?\d+)?(?![\w.])")
@@ -1209,7 +1250,8 @@ def main():
     failures = 0
     per_doc = {}
     for doc, text, figures in CLAIMS:
-        per_doc[doc] = per_doc.get(doc, 0) + 1
+        n, m = per_doc.get(doc, (0, 0))
+        per_doc[doc] = (n + 1, m + sum(f is not None for f in figures))
         if doc not in docs:
             with open(path(doc), encoding="utf-8") as f:
                 raw[doc] = f.read()
@@ -1243,9 +1285,10 @@ def main():
             print(f"FAIL {doc}: \"{plain}\"")
             for p in problems:
                 print(f"     {p}")
-    for doc, n in per_doc.items():
-        print(f"{doc}: {n} claims")
-    print(f"{len(CLAIMS)} claims, {failures} failed")
+    for doc, (n, m) in per_doc.items():
+        print(f"{doc}: {n} claims, {m} figures")
+    total = sum(m for _, m in per_doc.values())
+    print(f"{len(CLAIMS)} claims, {total} figures, {failures} claims failed")
     return 1 if failures else 0
 
 
