@@ -30,13 +30,12 @@ import sys
 
 import numpy as np
 
-TOOLS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools")
-sys.path.insert(0, TOOLS)
-import frenkel as frenkel_tools  # noqa: E402  (Frenkel, modified Frenkel, the free pair)
-import wlf  # noqa: E402  (the WLF shift of sinter/wlf, the heating protocol's equivalent time)
-
 TOP = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else
                       os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+sys.dont_write_bytecode = True    # ctest runs this in the source tree
+sys.path.insert(0, os.path.join(TOP, "tools"))
+import frenkel as frenkel_tools  # noqa: E402  (Frenkel, modified Frenkel, the free pair)
+import wlf  # noqa: E402  (the WLF shift of sinter/wlf, the heating protocol's equivalent time)
 
 
 # ---- readers ----------------------------------------------------------------------
