@@ -3,8 +3,16 @@
    https://www.lammps.org/, Sandia National Laboratories
    LAMMPS development team: developers@lammps.org
 
-   This file is part of the lammps-sinter package, distributed under the
-   GNU General Public License, as LAMMPS.
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the lammps-sinter developers
 ------------------------------------------------------------------------- */
 
 #include "compute_indenter_force.h"
@@ -12,6 +20,7 @@
 #include "atom.h"
 #include "error.h"
 #include "fix.h"
+#include "gran_sub_mod_normal_sinter.h"
 #include "modify.h"
 #include "update.h"
 
@@ -22,6 +31,7 @@ using namespace LAMMPS_NS;
 ComputeIndenterForce::ComputeIndenterForce(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), id_fix(nullptr), fix(nullptr)
 {
+  Granular_NS::GranSubModNormalSinter::cite(lmp);
   if (narg != 4) error->all(FLERR, "Illegal compute indenter/force command: expected FIX-ID");
   id_fix = utils::strdup(arg[3]);
 

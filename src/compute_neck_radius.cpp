@@ -3,8 +3,16 @@
    https://www.lammps.org/, Sandia National Laboratories
    LAMMPS development team: developers@lammps.org
 
-   This file is part of the lammps-sinter package, distributed under the
-   GNU General Public License, as LAMMPS.
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the lammps-sinter developers
 ------------------------------------------------------------------------- */
 
 #include "compute_neck_radius.h"
@@ -24,6 +32,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace Granular_NS;
@@ -35,6 +44,7 @@ enum { SUM_NECK, SUM_NECK_RP, COUNT, SUM_DP_RP, NSUMS };
 ComputeNeckRadius::ComputeNeckRadius(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pair(nullptr), fix_history(nullptr)
 {
+  GranSubModNormalSinter::cite(lmp);
   if (narg != 3) error->all(FLERR, "Illegal compute neck/radius command: takes no arguments");
   if (!atom->radius_flag) error->all(FLERR, "Compute neck/radius requires atom attribute radius");
 
@@ -75,6 +85,29 @@ double ComputeNeckRadius::compute_scalar()
 }
 
 /* ----------------------------------------------------------------------
+   for each type pair (itype * (ntypes + 1) + jtype) the history slot of its
+   permanent overlap: delta_p of the sinter styles, delta_0 of sinter/glass
+   (the overlap at which the contact carries no elastic force); -1 for other
+   normal models. Taken at each invocation: pair_coeff may change the models
+   between runs.
+------------------------------------------------------------------------- */
+
+std::vector<int> ComputeNeckRadius::permanent_overlap_slots() const
+{
+  const int ntypes = atom->ntypes;
+  std::vector<int> slot((ntypes + 1) * (ntypes + 1), -1);
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) {
+      const int m = pair->types_indices[i][j];
+      if (m < 0 || m >= pair->nmodels) continue;
+      auto *normal = pair->models_list[m]->normal_model;
+      if (dynamic_cast<GranSubModNormalSinter *>(normal))
+        slot[i * (ntypes + 1) + j] = normal->history_index;
+    }
+  return slot;
+}
+
+/* ----------------------------------------------------------------------
    walk the pair's own neighbor list, so that the plastic overlap of each
    contact can be read from the pair's history (same order as the list)
 ------------------------------------------------------------------------- */
@@ -103,6 +136,8 @@ void ComputeNeckRadius::compute_vector()
   const int size_history = pair->get_size_history();
   double **firstvalue = fix_history ? fix_history->firstvalue : nullptr;
   const double *special_lj = force->special_lj;
+  const std::vector<int> slot = permanent_overlap_slots();
+  const int ntypes = atom->ntypes;
 
   double sums[NSUMS] = {0.0, 0.0, 0.0, 0.0};
 
@@ -146,13 +181,8 @@ void ComputeNeckRadius::compute_vector()
       sums[SUM_NECK_RP] += neck / rp;
       sums[COUNT] += 1.0;
 
-      if (firstvalue) {
-        GranularModel *model = pair->models_list[pair->types_indices[type[i]][type[j]]];
-        if (dynamic_cast<GranSubModNormalSinter *>(model->normal_model)) {    // sinter, sinter/wlf
-          const double *history = &firstvalue[i][size_history * jj];
-          sums[SUM_DP_RP] += history[model->normal_model->history_index] / rp;
-        }
-      }
+      const int k = slot[type[i] * (ntypes + 1) + type[j]];
+      if (firstvalue && k >= 0) sums[SUM_DP_RP] += firstvalue[i][size_history * jj + k] / rp;
     }
   }
 

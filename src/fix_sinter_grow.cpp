@@ -3,8 +3,16 @@
    https://www.lammps.org/, Sandia National Laboratories
    LAMMPS development team: developers@lammps.org
 
-   This file is part of the lammps-sinter package, distributed under the
-   GNU General Public License, as LAMMPS.
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the lammps-sinter developers
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
@@ -32,6 +40,7 @@
 #include "error.h"
 #include "fix_store_atom.h"
 #include "force.h"
+#include "gran_sub_mod_normal_sinter.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
@@ -39,7 +48,6 @@
 #include "neighbor.h"
 #include "update.h"
 
-#include <cfloat>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -47,15 +55,15 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-static constexpr int MAX_NEWTON = 50;
 static constexpr int MAX_CONTACTS = 64;
 
 /* ---------------------------------------------------------------------- */
 
 FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr),
-    nmax(0), nforced(0), natoms0(0)
+    nmax(0), nforced(0), natoms0(0), nroot_failed(0)
 {
+  Granular_NS::GranSubModNormalSinter::cite(lmp);
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sinter/grow requires atom attributes radius and rmass (atom_style sphere)");
 
@@ -130,6 +138,20 @@ void FixSinterGrow::init()
                atom->natoms, natoms0);
   if (!force->pair || !force->pair_match("^granular", 0))
     error->all(FLERR, "Fix sinter/grow requires pair_style granular");
+  // one radius per atom: a second fix would solve it again from its own a0
+  for (auto *other : modify->get_fix_by_style("^sinter/grow$")) {
+    if (other == this) continue;
+    const int both = groupbit | other->groupbit;
+    int mine = 0, all = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & both) == both) mine = 1;
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, world);
+    if (all)
+      error->all(FLERR,
+                 "Fix sinter/grow {} and fix sinter/grow {} both act on atoms of groups {} and {}: "
+                 "one fix sinter/grow per atom",
+                 id, other->id, group->names[igroup], group->names[other->igroup]);
+  }
 
   walls.clear();
   for (const auto &wid : wall_ids) {
@@ -232,33 +254,41 @@ void FixSinterGrow::post_integrate()
    each cap (V_cap = pi h^2 (3 a - h) / 3): pair contact at distance d with a
    sphere of radius rj, cut by the plane of the intersection circle,
    h = (rj^2 - (a - d)^2) / (2 d); plane at distance d: h = a - d.
-   Newton from the current radius; f is increasing in a.
+   f(a0) <= 0, and f increases in a: bracketed from a0 upwards, Newton from
+   the current radius a.
 ------------------------------------------------------------------------- */
 
-double FixSinterGrow::conserved_radius(double a0, double a, int ncontacts, const double *d,
-                                       const double *rj)
+SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int ncontacts,
+                                                 const double *d, const double *rj)
 {
   const double a03 = a0 * a0 * a0;
-  for (int it = 0; it < MAX_NEWTON; it++) {
-    double f = a * a * a - a03, df = 3.0 * a * a;
+  // -f and -f': decreasing, as the root finder takes it
+  auto g = [&](double r, double &dg) {
+    double f = r * r * r - a03, df = 3.0 * r * r;
     for (int k = 0; k < ncontacts; k++) {
       double h, dh;
       if (rj[k] < 0.0) {
-        h = a - d[k];
+        h = r - d[k];
         dh = 1.0;
       } else {
-        h = (rj[k] * rj[k] - (a - d[k]) * (a - d[k])) / (2.0 * d[k]);
-        dh = (d[k] - a) / d[k];
+        h = (rj[k] * rj[k] - (r - d[k]) * (r - d[k])) / (2.0 * d[k]);
+        dh = (d[k] - r) / d[k];
       }
       if (h <= 0.0) continue;
-      f -= 0.25 * h * h * (3.0 * a - h);
-      df -= 0.25 * (2.0 * h * dh * (3.0 * a - h) + h * h * (3.0 - dh));
+      f -= 0.25 * h * h * (3.0 * r - h);
+      df -= 0.25 * (2.0 * h * dh * (3.0 * r - h) + h * h * (3.0 - dh));
     }
-    const double step = f / df;
-    a -= step;
-    if (fabs(step) <= 2.0 * DBL_EPSILON * a) break;
+    dg = -df;
+    return -f;
+  };
+  double dg;
+  if (g(a0, dg) <= 0.0) return {a0, true};    // no caps
+  double hi = (a > a0) ? a : a0, step = (a > a0) ? a - a0 : 1e-3 * a0;
+  for (int it = 0; it < SinterRoot::MAX_ITERATIONS && g(hi, dg) > 0.0; it++) {
+    hi += step;
+    step *= 2.0;
   }
-  return a;
+  return SinterRoot::newton(g, a0, hi, (a > a0 && a < hi) ? a : hi);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -313,7 +343,14 @@ void FixSinterGrow::pre_force(int)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const int k = i * MAX_CONTACTS;
-    radius[i] = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k]);
+    const auto root = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k]);
+    if (!root.converged && nroot_failed++ == 0)
+      error->warning(FLERR,
+                     "Fix sinter/grow: the radius of atom {} did not converge in {} iterations "
+                     "(last iterate {:.17g}); further such radii are counted, not reported{}",
+                     atom->tag[i], SinterRoot::MAX_ITERATIONS, root.x,
+                     (comm->me == 0) ? "" : fmt::format(" (on MPI rank {})", comm->me));
+    radius[i] = root.x;
     // pair granular sets the neighbour cutoff (bins, stencils, ghosts) from the radii
     // at the start of a run: a contact of two grown spheres lies within it while
     // 2 a <= cutneighmax, i.e. while the growth in a run stays below half the skin

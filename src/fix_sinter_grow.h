@@ -3,8 +3,12 @@
    https://www.lammps.org/, Sandia National Laboratories
    LAMMPS development team: developers@lammps.org
 
-   This file is part of the lammps-sinter package, distributed under the
-   GNU General Public License, as LAMMPS.
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -17,6 +21,7 @@ FixStyle(sinter/grow,FixSinterGrow);
 #define LMP_FIX_SINTER_GROW_H
 
 #include "fix.h"
+#include "sinter_root_finder.h"
 
 #include <string>
 #include <vector>
@@ -50,8 +55,8 @@ class FixSinterGrow : public Fix {
   // the radius a >= a of the start with a^3 - a0^3 = sum of the caps / (4/3 pi) for
   // contacts at centre distances d[k] with spheres of radii rj[k] (rj < 0: a plane at
   // distance d[k]); used by the fix and the tests
-  static double conserved_radius(double a0, double a, int ncontacts, const double *d,
-                                 const double *rj);
+  static SinterRoot::Root conserved_radius(double a0, double a, int ncontacts, const double *d,
+                                           const double *rj);
 
  private:
   std::string id_store;
@@ -65,6 +70,7 @@ class FixSinterGrow : public Fix {
   int nmax;
   bigint nforced;                       // rebuilds forced by growth
   bigint natoms0;                       // atoms when the fix was defined
+  bigint nroot_failed;                  // radii whose root did not converge
   void grow_local();
   void record_build();
 };

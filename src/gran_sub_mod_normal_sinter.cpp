@@ -3,8 +3,16 @@
    https://www.lammps.org/, Sandia National Laboratories
    LAMMPS development team: developers@lammps.org
 
-   This file is part of the lammps-sinter package, distributed under the
-   GNU General Public License, as LAMMPS.
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the lammps-sinter developers
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
@@ -23,6 +31,7 @@
 
 #include "gran_sub_mod_normal_sinter.h"
 
+#include "citeme.h"
 #include "comm.h"
 #include "error.h"
 #include "granular_model.h"
@@ -39,11 +48,33 @@ using namespace Granular_NS;
 
 enum { PSI_ZERO, PSI_ONE, PSI_HALF, PSI_GENERAL };
 
+static const char cite_sinter[] =
+    "GRANULAR sinter models: doi:10.1051/epjconf/201714013012\n\n"
+    "@Article{Fuchs17,\n"
+    " author = {R. Fuchs and T. Weinhart and M. Ye and S. Luding and H.-J. Butt and M. Kappl},\n"
+    " title = {Initial Stage Sintering of Polymer Particles -- Experiments and Modelling of\n"
+    "  Size-, Temperature- and Time-Dependent Contacts},\n"
+    " journal = {EPJ Web of Conferences},\n"
+    " year = 2017,\n"
+    " volume = 140,\n"
+    " pages = {13012}\n"
+    "}\n\n";
+
+/* ----------------------------------------------------------------------
+   the citation of every style of the package (LAMMPS prints it once)
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::cite(LAMMPS *lmp)
+{
+  if (lmp->citeme) lmp->citeme->add(cite_sinter);
+}
+
 /* ---------------------------------------------------------------------- */
 
 GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
     GranSubModNormal(gm, lmp)
 {
+  cite(lmp);
   num_coeffs = 9;
   cohesive_flag = 1;
   size_history = 2;

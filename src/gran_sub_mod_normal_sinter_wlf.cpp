@@ -3,8 +3,16 @@
    https://www.lammps.org/, Sandia National Laboratories
    LAMMPS development team: developers@lammps.org
 
-   This file is part of the lammps-sinter package, distributed under the
-   GNU General Public License, as LAMMPS.
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the lammps-sinter developers
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------

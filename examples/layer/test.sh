@@ -10,10 +10,16 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=$1 out=$2
 rm -rf "$out"
+mkdir -p "$out"
 for run in "--n 1" "--n 3" "--n 1 --setup substrate" "--n 1 --setup stress-free" \
   "--model combined" "--model combined-growth"; do
   bash "$here/run.sh" --lmp "$lmp" --out "$out" --np 2 --natoms 300 --L 22e-6 --t-end 20 $run \
-    -- -var every 2 -var dump_every 20
+    -- -var every 2 -var dump_every 20 | tee "$out/run.log"
+  # Figure 5's table (and plot) has each run once, whichever runs are present
+  rows=$(sed -n '/^ratio of mean x\/r_p/,/^plot written/p' "$out/run.log" | sed '1,2d;$d' | cut -c1-40)
+  dup=$(sort <<< "$rows" | uniq -d)
+  [ -z "$dup" ] || { echo "FAIL run.sh $run: Figure 5 lists twice: $dup"; exit 1; }
+  [ -n "$rows" ] || { echo "FAIL run.sh $run: no Figure 5 table"; exit 1; }
 done
 /usr/bin/python3 "$here/check_layer.py" "$out/layer_n1.csv" "$out/layer_n1.dump" "$out/layer_n3.csv" \
   --constrained "$out/layer_n1_substrate.csv" --stress-free "$out/layer_n1_stress-free.csv" \
