@@ -32,6 +32,11 @@ add_test(NAME parallel_2ranks
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:test_parallel>
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(parallel_2ranks PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2)
+# the same on 4 ranks (oversubscribed on a 2-core machine): grids 2x2x1 and 4x1x1
+add_test(NAME parallel_4ranks
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 $<TARGET_FILE:test_parallel>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(parallel_4ranks PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2)
 
 # examples: run the input with build/lmp, then check the result against the closed form
 find_package(Python3 COMPONENTS Interpreter)

@@ -232,30 +232,56 @@ inline std::vector<PairSample> free_pair_run(double r1, double r2, double d0,
   return out;
 }
 
-// the packing with sinter/combined (tau_s n tau_a n_a growth = "20 1 30 3 1": viscous
-// and adhesion-driven laws, Pokluda's rate) and fix sinter/grow on pairs and the base
-// wall (whose fix gets the contacts keyword the growth reads)
-inline Packing grown_packing(const std::string &newton, const std::string &procs, int nxy, int nz)
+// the packing with a normal style of the family sinter[/wlf][/size][/combined]: the
+// coefficients of packing()'s law, then each suffix's: T_ref C1 C2 = WLF_PACKING with
+// temperatures T_ref +- 8 K across the box; r_ref = 1 with diameters 1.8-2.2 by atom
+// ID; tau_a n_a growth = "30 3 1" (viscous and adhesion-driven laws, Pokluda's rate)
+// with fix sinter/grow on pairs and the base wall (whose fix gets the contacts keyword
+// the growth reads)
+inline Packing family_packing(const std::string &style, const std::string &newton,
+                              const std::string &procs, int nxy, int nz)
 {
-  Packing p = packing(newton, procs, nxy, nz, "20 1 30 3 1", true);
-  auto combined = [](std::string &line) {
-    for (const std::string from : {"pair_coeff * * sinter ", "wall/gran granular sinter "}) {
-      const auto at = line.find(from);
-      if (at != std::string::npos) line.replace(at, from.size(), from.substr(0, from.size() - 1) + "/combined ");
-    }
+  const bool wlf = style.find("/wlf") != std::string::npos;
+  const bool size = style.find("/size") != std::string::npos;
+  const bool combined = style.find("/combined") != std::string::npos;
+  Packing p = packing(newton, procs, nxy, nz, "20 1", true,
+                      wlf ? "400+8*sin(2*PI*(x+y)/" + num(1.95 * nxy) + ")" : "");
+  const std::string base = wlf ? "sinter/wlf " : "sinter ";
+  const std::string suffix = std::string(size ? " 1.0" : "") + (combined ? " 30 3 1" : "");
+  auto law = [&](std::string line) {
+    const auto at = line.find(base);
+    if (at == std::string::npos || line.find("pair_coeff") == std::string::npos &&
+                                       line.find("wall/gran") == std::string::npos)
+      return line;
+    line.insert(line.find(" damping", at), suffix);
+    line.replace(at, base.size(), style + " ");
+    return line;
   };
-  for (auto &line : p.system) combined(line);
+  std::vector<std::string> system;
+  for (const auto &line : p.system) {
+    system.push_back(law(line));
+    if (size && line.rfind("set type 1 density", 0) == 0)
+      system.insert(system.end(), {"variable d atom 1.8+0.04*((id*7)%11)",
+                                   "set group all diameter v_d", "set group all density 0.2387"});
+  }
+  p.system = system;
+  for (auto &line : p.restored) line = law(line);
   std::vector<std::string> dynamics;
-  for (auto line : p.dynamics) {
-    combined(line);
-    if (line.rfind("fix wall ", 0) == 0) {
-      dynamics.push_back(line + " contacts");
+  for (const auto &line : p.dynamics) {
+    if (combined && line.rfind("fix wall ", 0) == 0) {
+      dynamics.push_back(law(line) + " contacts");
       dynamics.push_back("fix grow all sinter/grow wall wall");
     } else
-      dynamics.push_back(line);
+      dynamics.push_back(law(line));
   }
   p.dynamics = dynamics;
   return p;
+}
+
+// the packing with sinter/combined and fix sinter/grow
+inline Packing grown_packing(const std::string &newton, const std::string &procs, int nxy, int nz)
+{
+  return family_packing("sinter/combined", newton, procs, nxy, nz);
 }
 
 // the contact model words of the tests: sinter with the given coefficients,

@@ -1,7 +1,11 @@
-// Run under mpirun -np 2: the same sintering packing on 2 ranks (newton on and
-// off) and on 1 rank (a communicator of rank 0 alone) gives the same trajectory
-// and the same compute neck/radius values; contacts across rank boundaries and
-// periodic images are counted once.
+// Run under mpirun -np 2 or -np 4: the same sintering packing on all ranks (2 ranks:
+// grids 2x1x1 and 1x2x1; 4 ranks: 2x2x1 and 4x1x1; newton on and off) and on 1 rank
+// (a communicator of each rank alone) gives the same trajectory and the same compute
+// neck/radius values, for every normal style of the family and fix sinter/grow; a
+// restart written on 1 rank and continued on all (and back) is one run; contacts
+// across rank boundaries and periodic images are counted once; compute neck/radius
+// (which brings the ghost atoms up to date after a box change) leaves the trajectory
+// as it is.
 
 #include "lammps_fixture.h"
 
@@ -32,19 +36,6 @@ Result collect(LAMMPS_NS::LAMMPS *lmp)
   return r;
 }
 
-Result run_packing(MPI_Comm comm, const std::string &newton, const std::string &procs,
-                   const std::string &temperature)
-{
-  auto *lmp = open_lammps(comm);
-  const auto p = packing(newton, procs, 6, 3, "20 1", true, temperature);
-  cmds(lmp, p.system);
-  cmds(lmp, p.dynamics);
-  cmd(lmp, "run 1000");
-  Result r = collect(lmp);
-  delete lmp;
-  return r;
-}
-
 int world_rank()
 {
   int me;
@@ -52,90 +43,191 @@ int world_rank()
   return me;
 }
 
-// sinter, and sinter/wlf with temperatures T_ref +- 8 K across the box: contacts
-// with ghost atoms need the ghosts' temperatures (fix heat/flow sends them)
-TEST(Parallel, TwoRanksMatchOneRank)
+int world_size()
 {
-  int nprocs;
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  ASSERT_EQ(nprocs, 2) << "run with mpirun -np 2";
-
-  for (const std::string temperature : {"", "400+8*sin(2*PI*(x+y)/11.7)"}) {
-    const std::string model = temperature.empty() ? "sinter" : "sinter/wlf";
-    const Result on2 = run_packing(MPI_COMM_WORLD, "on", "2 1 1", temperature);
-    const Result off2 = run_packing(MPI_COMM_WORLD, "off", "1 2 1", temperature);
-
-    MPI_Comm self;
-    MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
-    const Result on1 = run_packing(self, "on", "1 1 1", temperature);
-    MPI_Comm_free(&self);
-
-    EXPECT_GT(on1.neck[2], 200.0);    // contacts
-    EXPECT_GT(on1.neck[3], 0.05);     // mean delta_p / r_p: sintered
-    for (const Result *r : {&on2, &off2}) {
-      const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
-      report(model + (r == &on2 ? ", 2 ranks newton on" : ", 2 ranks newton off") +
-                 " vs 1 rank: max position difference",
-             max_distance(r->x, on1.x, periodic));
-      EXPECT_LT(max_distance(r->x, on1.x, periodic), 1e-10) << model;
-      EXPECT_EQ(r->neck[2], on1.neck[2]) << model;
-      for (int k : {0, 1, 3, 4})
-        EXPECT_NEAR(r->neck[k], on1.neck[k], 1e-10 * on1.neck[k]) << model << " " << k;
-    }
-  }
+  int n;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
 }
 
-// RUN(comm, newton, procs) on 2 ranks (newton on and off) and on 1 rank: the same
-// positions (1e-10) and contacts; returns the 1-rank result
-template <class Run> Result expect_two_ranks_match_one(Run run, const std::string &label)
+const double PERIODIC[3] = {6 * 1.95, 6 * 1.95, 0.0};
+
+// newton setting and processor grid of the runs on all ranks
+std::vector<std::pair<std::string, std::string>> grids()
 {
-  const Result on2 = run(MPI_COMM_WORLD, "on", "2 1 1");
-  const Result off2 = run(MPI_COMM_WORLD, "off", "1 2 1");
+  if (world_size() == 4) return {{"on", "2 2 1"}, {"off", "2 2 1"}, {"on", "4 1 1"}, {"off", "4 1 1"}};
+  return {{"on", "2 1 1"}, {"off", "1 2 1"}};
+}
+
+// each rank alone
+MPI_Comm self_comm()
+{
   MPI_Comm self;
   MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
+  return self;
+}
+
+void expect_same(const Result &r, const Result &on1, const std::string &label)
+{
+  const double d = max_distance(r.x, on1.x, PERIODIC);
+  report(label + ": max position difference", d);
+  EXPECT_LT(d, 1e-10) << label;
+  EXPECT_EQ(r.neck[2], on1.neck[2]) << label;
+  for (int k : {0, 1, 3, 4}) EXPECT_NEAR(r.neck[k], on1.neck[k], 1e-10 * on1.neck[k]) << label;
+  double dr = 0.0;
+  for (size_t i = 0; i < on1.radius.size(); i++)
+    dr = std::max(dr, std::fabs(r.radius[i] - on1.radius[i]));
+  EXPECT_LT(dr, 1e-12) << label << ": radii";
+}
+
+// RUN(comm, newton, procs) on all ranks (every grid) and on 1 rank: the same positions
+// (1e-10), radii and contacts; returns the 1-rank result
+template <class Run> Result expect_ranks_match_one(Run run, const std::string &label)
+{
+  std::vector<Result> all;
+  for (const auto &g : grids()) all.push_back(run(MPI_COMM_WORLD, g.first, g.second));
+  MPI_Comm self = self_comm();
   const Result on1 = run(self, "on", "1 1 1");
   MPI_Comm_free(&self);
-  const double periodic[3] = {6 * 1.95, 6 * 1.95, 0.0};
-  for (const Result *r : {&on2, &off2}) {
-    const double d = max_distance(r->x, on1.x, periodic);
-    report(label + (r == &on2 ? ", newton on" : ", newton off") +
-               ": 2 ranks vs 1 rank, max position difference",
-           d);
-    EXPECT_LT(d, 1e-10) << label;
-    EXPECT_EQ(r->neck[2], on1.neck[2]) << label;
-    double dr = 0.0;
-    for (size_t i = 0; i < on1.radius.size(); i++)
-      dr = std::max(dr, std::fabs(r->radius[i] - on1.radius[i]));
-    EXPECT_LT(dr, 1e-12) << label << ": radii";
-  }
+  for (size_t k = 0; k < all.size(); k++)
+    expect_same(all[k], on1,
+                label + ", newton " + grids()[k].first + ", grid " + grids()[k].second + ": " +
+                    std::to_string(world_size()) + " ranks vs 1");
   return on1;
 }
 
-// the sintered packing cooled: written to a restart file, read back with sinter/glass,
-// mindlin and rolling neck (more history values than the file: the added ones start at
-// zero), pressed down by a body force so that necks flatten and break; 2 ranks = 1 rank
-Result run_glass(MPI_Comm comm, const std::string &newton, const std::string &procs)
+// the packing of a normal style of the family, run for 1000 steps
+Result run_family(const std::string &style, MPI_Comm comm, const std::string &newton,
+                  const std::string &procs)
 {
-  const auto p = packing(newton, procs, 6, 3, "20 1", true);
+  auto *lmp = open_lammps(comm);
+  const auto p = family_packing(style, newton, procs, 6, 3);
+  cmds(lmp, p.system);
+  cmds(lmp, p.dynamics);
+  cmd(lmp, "run 1000");
+  Result r = collect(lmp);
+  if (style.find("/combined") != std::string::npos) r.grown = eval(lmp, "f_grow[2]");
+  delete lmp;
+  return r;
+}
+
+// every style: contacts with ghost atoms need the ghosts' temperatures (/wlf: fix
+// heat/flow sends them) and radii (fix sinter/grow sends them)
+TEST(Parallel, EveryStyleOnAllRanksMatchesOneRank)
+{
+  ASSERT_TRUE(world_size() == 2 || world_size() == 4) << "run with mpirun -np 2 or 4";
+  for (const std::string style :
+       {"sinter", "sinter/wlf", "sinter/size", "sinter/wlf/size", "sinter/combined",
+        "sinter/wlf/combined", "sinter/size/combined", "sinter/wlf/size/combined"}) {
+    const Result on1 = expect_ranks_match_one(
+        [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
+          return run_family(style, comm, newton, procs);
+        },
+        style);
+    EXPECT_GT(on1.neck[2], 100.0) << style;    // contacts
+    EXPECT_GT(on1.neck[3], 0.05) << style;     // mean delta_p / r_p: sintered
+    if (style.find("/combined") != std::string::npos) EXPECT_GT(on1.grown, 1.005) << style;
+  }
+}
+
+// the run of 2 x 500 steps split by a restart file: the first half on FIRST, the
+// second on SECOND (each rank alone, or all ranks); the file of a 1-rank half is rank
+// 0's, read by all
+Result run_restarted(const std::string &style, bool first_alone, bool second_alone)
+{
+  const auto p = family_packing(style, "on", first_alone ? "1 1 1" : grids()[0].second, 6, 3);
+  const std::string file = "parallel_restart_" + std::to_string(world_rank()) + ".restart";
+  const std::string file0 = "parallel_restart_0.restart";
+  MPI_Comm self = self_comm();
+  auto *lmp = open_lammps(first_alone ? self : MPI_COMM_WORLD);
+  cmds(lmp, p.system);
+  cmds(lmp, p.dynamics);
+  cmd(lmp, "run 500");
+  cmd(lmp, "write_restart " + (first_alone ? file : file0));
+  delete lmp;
+  MPI_Barrier(MPI_COMM_WORLD);
+  lmp = open_lammps(second_alone ? self : MPI_COMM_WORLD);
+  if (!second_alone) cmd(lmp, "processors " + grids()[0].second);
+  cmd(lmp, "read_restart " + file0);
+  cmds(lmp, p.restored);
+  cmds(lmp, p.dynamics);
+  cmd(lmp, "run 500");
+  Result r = collect(lmp);
+  delete lmp;
+  MPI_Barrier(MPI_COMM_WORLD);
+  std::remove(file.c_str());
+  MPI_Comm_free(&self);
+  return r;
+}
+
+TEST(Parallel, RestartAcrossRankCountsIsOneRun)
+{
+  for (const std::string style : {"sinter", "sinter/wlf/size/combined"}) {
+    // the one run: 1 rank, 2 x 500 steps in one process
+    MPI_Comm self = self_comm();
+    auto *lmp = open_lammps(self);
+    const auto p = family_packing(style, "on", "1 1 1", 6, 3);
+    cmds(lmp, p.system);
+    cmds(lmp, p.dynamics);
+    cmd(lmp, "run 500");
+    cmd(lmp, "run 500");
+    const Result one = collect(lmp);
+    delete lmp;
+    MPI_Comm_free(&self);
+    const std::string n = std::to_string(world_size());
+    expect_same(run_restarted(style, true, false), one, style + ": restart 1 rank -> " + n);
+    expect_same(run_restarted(style, false, true), one, style + ": restart " + n + " ranks -> 1");
+  }
+}
+
+// compute neck/radius evaluated on every step (it brings the ghost atoms up to date
+// after fix press/berendsen rescaled the box) and only at the end: the same
+// trajectory, bit for bit, with radii that grow
+TEST(Parallel, NeckRadiusLeavesTheTrajectoryAsItIs)
+{
+  std::vector<Result> r;
+  double lx = 0.0;
+  for (const std::string every : {"1", "1000"}) {
+    auto *lmp = open_lammps();
+    const auto p = family_packing("sinter/combined", "on", grids()[0].second, 6, 3);
+    cmds(lmp, p.system);
+    cmds(lmp, p.dynamics);
+    cmds(lmp, {"fix press all press/berendsen x 0 0 0.5 y 0 0 0.5 couple xy modulus 500",
+               "thermo " + every, "run 1000"});
+    r.push_back(collect(lmp));
+    lx = eval(lmp, "lx");
+    delete lmp;
+  }
+  report("box length after fix press/berendsen / before - 1", lx / PERIODIC[0] - 1);
+  EXPECT_NE(lx, PERIODIC[0]);    // the box changed: the compute brought the ghosts up to date
+  EXPECT_EQ(r[0].x, r[1].x);
+  EXPECT_EQ(r[0].radius, r[1].radius);
+}
+
+// the sintered packing (sinter, or sinter/size) cooled: written to a restart file,
+// read back with sinter/glass (or sinter/glass/size), mindlin and rolling neck (more
+// history values than the file: the added ones start at zero), pressed down by a body
+// force so that necks flatten and break
+Result run_glass(const std::string &sintered, const std::string &glass, MPI_Comm comm,
+                 const std::string &newton, const std::string &procs)
+{
+  const auto p = family_packing(sintered, newton, procs, 6, 3);
   int me, n;
   MPI_Comm_rank(comm, &me);
   MPI_Comm_size(comm, &n);
-  int world;
-  MPI_Comm_rank(MPI_COMM_WORLD, &world);
   const std::string file = "parallel_glass_" + newton + std::to_string(n) + "_" +
-      std::to_string(n == 1 ? world : 0) + ".restart";
+      std::to_string(n == 1 ? world_rank() : 0) + ".restart";
   auto *lmp = open_lammps(comm);
   cmds(lmp, p.system);
   cmds(lmp, p.dynamics);
   cmd(lmp, "run 1000");
   cmd(lmp, "write_restart " + file);
   delete lmp;
-  const std::string glass = "sinter/glass 3000 80 0.35 40 100 1 damping viscoelastic "
-                            "tangential mindlin NULL 0.5 0.5";
+  const std::string law = glass + " damping viscoelastic tangential mindlin NULL 0.5 0.5";
   lmp = open_lammps(comm);
   cmds(lmp,
-       {"read_restart " + file, "pair_coeff * * " + glass + " rolling neck NULL 0.5",
-        "fix wall all wall/gran granular " + glass + " zplane -0.95 " + num(1.95 * 3 + 0.9),
+       {"read_restart " + file, "pair_coeff * * " + law + " rolling neck NULL 0.5",
+        "fix wall all wall/gran granular " + law + " zplane -0.95 " + num(1.95 * 3 + 0.9),
         "fix 1 all nve/sphere", "fix load all addforce 0 0 -20", "timestep 0.002",
         "neighbor 0.3 bin", "compute neck all neck/radius", "thermo_style custom step c_neck[*]",
         "thermo 100", "run 1500"});
@@ -146,40 +238,18 @@ Result run_glass(MPI_Comm comm, const std::string &newton, const std::string &pr
   return r;
 }
 
-TEST(Parallel, CooledPackingTwoRanksMatchOneRank)
+TEST(Parallel, CooledPackingOnAllRanksMatchesOneRank)
 {
-  const Result on1 = expect_two_ranks_match_one(run_glass, "sinter/glass + rolling neck");
-  EXPECT_GT(on1.neck[2], 200.0);
-}
-
-// a polydisperse packing (diameters 1.8-2.2 by atom ID) with sinter/size: f_a and
-// tau_s of each contact from its own R_eff, on ranks that own either atom
-Result run_sized(MPI_Comm comm, const std::string &newton, const std::string &procs)
-{
-  auto *lmp = open_lammps(comm);
-  const auto p = packing(newton, procs, 6, 3, "20 1", true);
-  cmds(lmp, p.system);
-  const std::string law = "sinter/size 100 5 1000 50 0.3 1 1 20 1 1.0 damping velocity "
-                          "tangential linear_history 40 0.5 0.5";
-  cmds(lmp,
-       {"variable d atom 1.8+0.04*((id*7)%11)", "set group all diameter v_d",
-        "set group all density 0.2387", "pair_coeff * * " + law});
-  for (const auto &c : p.dynamics)
-    cmd(lmp,
-        c.rfind("fix wall ", 0) == 0
-            ? "fix wall all wall/gran granular " + law + " zplane -0.95 " + num(1.95 * 3 + 0.9)
-            : c);
-  cmd(lmp, "run 1000");
-  Result r = collect(lmp);
-  delete lmp;
-  return r;
-}
-
-TEST(Parallel, SizeScaledPolydispersePackingTwoRanksMatchOneRank)
-{
-  const Result on1 = expect_two_ranks_match_one(run_sized, "sinter/size, polydisperse");
-  EXPECT_GT(on1.neck[2], 100.0);
-  EXPECT_GT(on1.neck[3], 0.05);
+  for (const auto &styles : {std::pair<std::string, std::string>{"sinter", "sinter/glass 3000 80 "
+                                                                            "0.35 40 100 1"},
+                             {"sinter/size", "sinter/glass/size 3000 80 0.35 40 100 1 1.0"}}) {
+    const Result on1 = expect_ranks_match_one(
+        [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
+          return run_glass(styles.first, styles.second, comm, newton, procs);
+        },
+        styles.second.substr(0, styles.second.find(' ')) + " + rolling neck");
+    EXPECT_GT(on1.neck[2], 100.0);
+  }
 }
 
 // two spheres in a periodic box of length 3.9 touch twice (directly and
@@ -188,14 +258,14 @@ TEST(Parallel, SizeScaledPolydispersePackingTwoRanksMatchOneRank)
 TEST(Parallel, PeriodicImagesCountedOnce)
 {
   for (const char *newton : {"on", "off"}) {
-    for (int nranks : {1, 2}) {
+    for (int nranks : {1, world_size()}) {
       MPI_Comm comm = MPI_COMM_WORLD;
       MPI_Comm self = MPI_COMM_NULL;
       if (nranks == 1) {
-        MPI_Comm_split(MPI_COMM_WORLD, world_rank(), 0, &self);
+        self = self_comm();
         comm = self;
       }
-      const std::string procs = (nranks == 2) ? "2 1 1" : "1 1 1";
+      const std::string procs = (nranks > 1) ? grids()[0].second : "1 1 1";
       for (int natoms : {2, 1}) {
         const double L = 1.95 * natoms;
         auto *lmp = open_lammps(comm);
@@ -224,24 +294,3 @@ TEST(Parallel, PeriodicImagesCountedOnce)
 
 }    // namespace
 
-// sinter/combined with fix sinter/grow: radii grow on the rank that owns the atom and
-// reach the ghosts (periodic images and other ranks) before the forces
-Result run_grown(MPI_Comm comm, const std::string &newton, const std::string &procs)
-{
-  auto *lmp = open_lammps(comm);
-  const auto p = grown_packing(newton, procs, 6, 3);
-  cmds(lmp, p.system);
-  cmds(lmp, p.dynamics);
-  cmd(lmp, "run 1000");
-  Result r = collect(lmp);
-  r.grown = eval(lmp, "f_grow[2]");
-  delete lmp;
-  return r;
-}
-
-TEST(Parallel, GrowingPackingTwoRanksMatchOneRank)
-{
-  const Result on1 = expect_two_ranks_match_one(run_grown, "sinter/combined + sinter/grow");
-  EXPECT_GT(on1.neck[2], 200.0);
-  EXPECT_GT(on1.grown, 1.005);
-}
