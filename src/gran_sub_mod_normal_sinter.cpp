@@ -112,20 +112,15 @@ void GranSubModNormalSinter::coeffs_to_local()
   tau_s = coeffs[7];
   n = coeffs[8];
 
-  if (!(k1 > 0.0)) error->all(FLERR, "Illegal {} normal model: k1 = {} must be > 0", name, k1);
-  if (!(damp >= 0.0))
-    error->all(FLERR, "Illegal {} normal model: eta_n0 = {} must be >= 0", name, damp);
-  if (!(kcrit >= k1))
-    error->all(FLERR, "Illegal {} normal model: kcrit = {} must be >= k1 = {}", name, kcrit, k1);
-  if (!(kc >= 0.0)) error->all(FLERR, "Illegal {} normal model: kc = {} must be >= 0", name, kc);
-  if (!(phi > 0.0 && phi < 1.0))
-    error->all(FLERR, "Illegal {} normal model: phi = {} must be in (0,1)", name, phi);
-  if (!(psi >= 0.0)) error->all(FLERR, "Illegal {} normal model: psi = {} must be >= 0", name, psi);
-  if (!(fa > 0.0)) error->all(FLERR, "Illegal {} normal model: fa = {} must be > 0", name, fa);
-  if (!(tau_s > 0.0 || tau_s == NULL_COEFF))
-    error->all(FLERR, "Illegal {} normal model: tau_s = {} must be > 0 (or NULL: no sintering)",
-               name, tau_s);
-  if (!(n > 0.0)) error->all(FLERR, "Illegal {} normal model: n = {} must be > 0", name, n);
+  require(k1 > 0.0, "k1", k1, "> 0");
+  require(damp >= 0.0, "eta_n0", damp, ">= 0");
+  require(kcrit >= k1, "kcrit", kcrit, fmt::format(">= k1 = {}", k1));
+  require(kc >= 0.0, "kc", kc, ">= 0");
+  require(phi > 0.0 && phi < 1.0, "phi", phi, "in (0,1)");
+  require(psi >= 0.0, "psi", psi, ">= 0");
+  require(fa > 0.0, "fa", fa, "> 0");
+  require(tau_s > 0.0 || tau_s == NULL_COEFF, "tau_s", tau_s, "> 0 (or NULL: no sintering)");
+  require(n > 0.0, "n", n, "> 0");
 
   // constants of the inner loop
   dk = kcrit - k1;
@@ -166,9 +161,18 @@ void GranSubModNormalSinter::coeffs_to_local()
 void GranSubModNormalSinter::read_reference_size(int index)
 {
   const double r_ref = coeffs[index];
-  if (!(r_ref > 0.0))
-    error->all(FLERR, "Illegal {} normal model: r_ref = {} must be > 0", name, r_ref);
+  require(r_ref > 0.0, "r_ref", r_ref, "> 0");
   inv_rp_ref = 1.0 / r_ref;
+}
+
+/* ----------------------------------------------------------------------
+   the check of one coefficient: an ERROR naming it, its value and its range
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::require(bool ok, const char *coeff, double value,
+                                     const std::string &range) const
+{
+  if (!ok) error->all(FLERR, "Illegal {} normal model: {} = {} must be {}", name, coeff, value, range);
 }
 
 /* ----------------------------------------------------------------------

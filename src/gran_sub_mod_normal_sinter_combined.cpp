@@ -53,25 +53,17 @@ void GranSubModNormalSinter::read_combined_law(int index)
   tau_a = coeffs[index];
   n_a = coeffs[index + 1];
   const double growth = coeffs[index + 2];
-  if (!(tau_a > 0.0 || tau_a == NULL_COEFF))
-    error->all(FLERR,
-               "Illegal {} normal model: tau_a = {} must be > 0 (or NULL: no adhesion-driven law)",
-               name, tau_a);
+  require(tau_a > 0.0 || tau_a == NULL_COEFF, "tau_a", tau_a,
+          "> 0 (or NULL: no adhesion-driven law)");
   if (tau_a == NULL_COEFF && n_a == NULL_COEFF) n_a = 1.0;    // no law: any exponent
-  if (!(n_a > 0.0))
-    error->all(FLERR, "Illegal {} normal model: n_a = {} must be > 0 (NULL only with tau_a NULL)",
-               name, n_a);
-  if (growth != 0.0 && growth != 1.0)
-    error->all(FLERR,
-               "Illegal {} normal model: growth = {} must be 0 (Frenkel's viscous rate) or 1 "
-               "(Pokluda's, for radii grown by fix sinter/grow)",
-               name, growth);
+  require(n_a > 0.0, "n_a", n_a, "> 0 (NULL only with tau_a NULL)");
+  require(growth == 0.0 || growth == 1.0, "growth", growth,
+          "0 (Frenkel's viscous rate) or 1 (Pokluda's, for radii grown by fix sinter/grow)");
   pokluda = (growth == 1.0) ? 1 : 0;
-  if (pokluda && n != 1.0)
-    error->all(FLERR,
-               "Illegal {} normal model: growth = 1 is the modified Frenkel rate of viscous "
-               "sintering and needs n = 1 (n = {})",
-               name, n);
+  require(!pokluda || n == 1.0, "growth", growth,
+          fmt::format("0 with n = {}: 1 is the modified Frenkel rate of viscous sintering and "
+                      "needs n = 1",
+                      n));
   invn_a = 1.0 / n_a;
   phin_a = pow(phi, n_a);
   inv_fa_tau_a = (tau_a > 0.0) ? 1.0 / (fa * tau_a) : 0.0;

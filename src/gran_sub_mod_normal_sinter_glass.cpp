@@ -36,13 +36,11 @@
 
 #include "gran_sub_mod_normal_sinter_glass.h"
 
-#include "error.h"
 #include "gran_sub_mod_tangential.h"
 #include "granular_model.h"
 #include "math_const.h"
 #include "sinter_root_finder.h"
 
-#include <cfloat>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -75,16 +73,12 @@ void GranSubModNormalSinterGlass::coeffs_to_local()
   p_y = coeffs[4];
   fa_sinter = coeffs[5];
 
-  if (!(Emod > 0.0)) error->all(FLERR, "Illegal {} normal model: E = {} must be > 0", name, Emod);
-  if (!(damp >= 0.0))
-    error->all(FLERR, "Illegal {} normal model: eta_n0 = {} must be >= 0", name, damp);
-  if (!(poiss > -1.0 && poiss <= 0.5))
-    error->all(FLERR, "Illegal {} normal model: nu = {} must be in (-1, 0.5]", name, poiss);
-  if (!(sigma_b >= 0.0))
-    error->all(FLERR, "Illegal {} normal model: sigma_b = {} must be >= 0", name, sigma_b);
-  if (!(p_y > 0.0)) error->all(FLERR, "Illegal {} normal model: p_y = {} must be > 0", name, p_y);
-  if (!(fa_sinter >= 0.0))
-    error->all(FLERR, "Illegal {} normal model: f_a = {} must be >= 0", name, fa_sinter);
+  require(Emod > 0.0, "E", Emod, "> 0");
+  require(damp >= 0.0, "eta_n0", damp, ">= 0");
+  require(poiss > -1.0 && poiss <= 0.5, "nu", poiss, "in (-1, 0.5]");
+  require(sigma_b >= 0.0, "sigma_b", sigma_b, ">= 0");
+  require(p_y > 0.0, "p_y", p_y, "> 0");
+  require(fa_sinter >= 0.0, "f_a", fa_sinter, ">= 0");
 
   // two spheres of this material (a mixed pair of types: of its effective material)
   Estar = Emod / (2.0 * (1.0 - poiss * poiss));

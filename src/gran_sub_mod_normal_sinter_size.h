@@ -28,39 +28,34 @@ GranSubModStyle(sinter/glass/size,GranSubModNormalSinterGlassSize,NORMAL);
 namespace LAMMPS_NS {
 namespace Granular_NS {
 
-  /* Size-dependent contacts in a polydisperse packing of one atom type: the
-     coefficients of sinter, sinter/wlf and sinter/glass, then r_ref. f_a and
-     tau_s are those of a contact with r_p = 2 R_eff = r_ref; a contact of r_p
-     has the JKR pull-off f_a (r_p / r_ref) (f_a = 3 pi gamma R_eff) and the
-     Frenkel time tau_s (r_p / r_ref) (tau_s = 2 eta r / (3 gamma)). The glassy
-     variant freezes a neck with the f_a its sintered state had.               */
+  /* Size-dependent contacts in a polydisperse packing of one atom type
+     (doc/gran_sub_mod_sinter_size.rst): the coefficients of sinter, sinter/wlf or
+     sinter/glass, then r_ref. f_a and tau_s are those of a contact with
+     r_p = 2 R_eff = r_ref; a contact of r_p has the JKR pull-off f_a (r_p / r_ref)
+     (f_a = 3 pi gamma R_eff) and the Frenkel time tau_s (r_p / r_ref)
+     (tau_s = 2 eta r / (3 gamma)). The glassy variant freezes a neck with the f_a
+     its sintered state had.                                                   */
 
-  class GranSubModNormalSinterSize : public GranSubModNormalSinter {
+  template <class Law> class GranSubModNormalSinterSizeLaw : public Law {
    public:
-    GranSubModNormalSinterSize(class GranularModel *, class LAMMPS *);
-    void coeffs_to_local() override;
+    GranSubModNormalSinterSizeLaw(class GranularModel *gm, class LAMMPS *lmp) : Law(gm, lmp)
+    {
+      size_index = this->num_coeffs++;
+    }
+    void coeffs_to_local() override
+    {
+      Law::coeffs_to_local();
+      this->read_reference_size(size_index);
+    }
 
    protected:
-    int size_index;    // of r_ref: after those of sinter
+    int size_index;    // of r_ref: after the coefficients of Law
   };
 
-  class GranSubModNormalSinterWLFSize : public GranSubModNormalSinterWLF {
-   public:
-    GranSubModNormalSinterWLFSize(class GranularModel *, class LAMMPS *);
-    void coeffs_to_local() override;
-
-   protected:
-    int size_index;    // of r_ref: after those of sinter/wlf
-  };
-
-  class GranSubModNormalSinterGlassSize : public GranSubModNormalSinterGlass {
-   public:
-    GranSubModNormalSinterGlassSize(class GranularModel *, class LAMMPS *);
-    void coeffs_to_local() override;
-
-   protected:
-    int size_index;    // of r_ref: after those of sinter/glass
-  };
+  using GranSubModNormalSinterSize = GranSubModNormalSinterSizeLaw<GranSubModNormalSinter>;
+  using GranSubModNormalSinterWLFSize = GranSubModNormalSinterSizeLaw<GranSubModNormalSinterWLF>;
+  using GranSubModNormalSinterGlassSize =
+      GranSubModNormalSinterSizeLaw<GranSubModNormalSinterGlass>;
 
 }    // namespace Granular_NS
 }    // namespace LAMMPS_NS

@@ -62,14 +62,12 @@ void GranSubModNormalSinterWLF::coeffs_to_local()
   T_ref = coeffs[9];
   C1 = coeffs[10];
   C2 = coeffs[11];
-  if (!(T_ref > 0.0))
-    error->all(FLERR, "Illegal {} normal model: T_ref = {} must be > 0 (kelvin)", name, T_ref);
-  if (!(C1 >= 0.0)) error->all(FLERR, "Illegal {} normal model: C1 = {} must be >= 0", name, C1);
-  if (!(C2 > 0.0 && C2 < T_ref))
-    error->all(FLERR,
-               "Illegal {} normal model: C2 = {} must be > 0 and below T_ref = {} "
-               "(T_ref - C2 is the temperature at which the viscosity diverges)",
-               name, C2, T_ref);
+  require(T_ref > 0.0, "T_ref", T_ref, "> 0 (kelvin)");
+  require(C1 >= 0.0, "C1", C1, ">= 0");
+  require(C2 > 0.0 && C2 < T_ref, "C2", C2,
+          fmt::format("> 0 and below T_ref = {} (T_ref - C2 is the temperature at which the "
+                      "viscosity diverges)",
+                      T_ref));
   T_last = -1.0;    // no cached shift
 }
 
