@@ -108,7 +108,24 @@ std::vector<int> ComputeNeckRadius::permanent_overlap_slots() const
 }
 
 /* ----------------------------------------------------------------------
-   walk the pair's own neighbor list, so that the plastic overlap of each
+   a pair of owned atom i and ghost atom j is in the lists of two ranks when
+   newton is off: the one that counts it (LAMMPS's own rule for newton off)
+------------------------------------------------------------------------- */
+
+bool ComputeNeckRadius::counted_here(int i, int j) const
+{
+  if (force->newton_pair || j < atom->nlocal) return true;
+  const tagint itag = atom->tag[i], jtag = atom->tag[j];
+  if (itag > jtag) return (itag + jtag) % 2 != 0;
+  if (itag < jtag) return (itag + jtag) % 2 != 1;
+  const double *xi = atom->x[i], *xj = atom->x[j];
+  if (xj[2] != xi[2]) return xj[2] > xi[2];
+  if (xj[1] != xi[1]) return xj[1] > xi[1];
+  return xj[0] >= xi[0];
+}
+
+/* ----------------------------------------------------------------------
+   walk the pair's own neighbor list, so that the permanent overlap of each
    contact can be read from the pair's history (same order as the list)
 ------------------------------------------------------------------------- */
 
@@ -125,47 +142,46 @@ void ComputeNeckRadius::compute_vector()
   // same geometry as the others (and as a dump of the step shows it)
   if (domain->box_change) comm->forward_comm();
 
+  double sums[NSUMS] = {0.0, 0.0, 0.0, 0.0}, all[NSUMS];
+  sum_contacts(sums);
+  MPI_Allreduce(sums, all, NSUMS, MPI_DOUBLE, MPI_SUM, world);
+
+  const double ncontacts = all[COUNT];
+  const double inv = (ncontacts > 0.0) ? 1.0 / ncontacts : 0.0;
+  const bigint natoms = group->count(igroup);
+  vector[0] = all[SUM_NECK] * inv;
+  vector[1] = all[SUM_NECK_RP] * inv;
+  vector[2] = ncontacts;
+  vector[3] = all[SUM_DP_RP] * inv;
+  vector[4] = (natoms > 0) ? 2.0 * ncontacts / static_cast<double>(natoms) : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   this rank's sums over the contacts of the group, each contact once
+------------------------------------------------------------------------- */
+
+void ComputeNeckRadius::sum_contacts(double *sums) const
+{
   NeighList *list = pair->list;
   double **x = atom->x;
-  double *radius = atom->radius;
-  int *mask = atom->mask;
-  int *type = atom->type;
-  tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
   const int size_history = pair->get_size_history();
   double **firstvalue = fix_history ? fix_history->firstvalue : nullptr;
   const double *special_lj = force->special_lj;
   const std::vector<int> slot = permanent_overlap_slots();
   const int ntypes = atom->ntypes;
 
-  double sums[NSUMS] = {0.0, 0.0, 0.0, 0.0};
-
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (!(mask[i] & groupbit)) continue;
     const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
       if (special_lj[sbmask(jlist[jj])] == 0.0) continue;    // excluded, as in the pair
-
-      // a pair with a ghost atom is in the lists of two ranks when newton is off
-      if (newton_pair == 0 && j >= nlocal) {
-        const tagint itag = tag[i], jtag = tag[j];
-        if (itag > jtag) {
-          if ((itag + jtag) % 2 == 0) continue;
-        } else if (itag < jtag) {
-          if ((itag + jtag) % 2 == 1) continue;
-        } else {
-          if (x[j][2] < x[i][2]) continue;
-          if (x[j][2] == x[i][2]) {
-            if (x[j][1] < x[i][1]) continue;
-            if (x[j][1] == x[i][1] && x[j][0] < x[i][0]) continue;
-          }
-        }
-      }
+      if (!counted_here(i, j)) continue;
 
       const double dx = x[i][0] - x[j][0];
       const double dy = x[i][1] - x[j][1];
@@ -185,16 +201,4 @@ void ComputeNeckRadius::compute_vector()
       if (firstvalue && k >= 0) sums[SUM_DP_RP] += firstvalue[i][size_history * jj + k] / rp;
     }
   }
-
-  double all[NSUMS];
-  MPI_Allreduce(sums, all, NSUMS, MPI_DOUBLE, MPI_SUM, world);
-
-  const double ncontacts = all[COUNT];
-  const double inv = (ncontacts > 0.0) ? 1.0 / ncontacts : 0.0;
-  const bigint natoms = group->count(igroup);
-  vector[0] = all[SUM_NECK] * inv;
-  vector[1] = all[SUM_NECK_RP] * inv;
-  vector[2] = ncontacts;
-  vector[3] = all[SUM_DP_RP] * inv;
-  vector[4] = (natoms > 0) ? 2.0 * ncontacts / static_cast<double>(natoms) : 0.0;
 }

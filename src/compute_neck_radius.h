@@ -40,6 +40,8 @@ class ComputeNeckRadius : public Compute {
   class PairGranular *pair;
   class FixNeighHistory *fix_history;
   std::vector<int> permanent_overlap_slots() const;
+  bool counted_here(int i, int j) const;
+  void sum_contacts(double *sums) const;
 };
 
 }    // namespace LAMMPS_NS

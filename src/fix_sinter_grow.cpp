@@ -60,12 +60,13 @@ static constexpr int MAX_CONTACTS = 64;
 /* ---------------------------------------------------------------------- */
 
 FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr),
-    nmax(0), nforced(0), natoms0(0), nroot_failed(0)
+    Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr), nmax(0),
+    nforced(0), natoms0(0), nroot_failed(0)
 {
   Granular_NS::GranSubModNormalSinter::cite(lmp);
   if (!atom->radius_flag || !atom->rmass_flag)
-    error->all(FLERR, "Fix sinter/grow requires atom attributes radius and rmass (atom_style sphere)");
+    error->all(FLERR,
+               "Fix sinter/grow requires atom attributes radius and rmass (atom_style sphere)");
 
   int iarg = 3;
   while (iarg < narg) {
@@ -104,7 +105,8 @@ void FixSinterGrow::post_constructor()
   else {
     const double *radius = atom->radius;
     const int *mask = atom->mask;
-    for (int i = 0; i < atom->nlocal; i++) store->vstore[i] = (mask[i] & groupbit) ? radius[i] : 0.0;
+    for (int i = 0; i < atom->nlocal; i++)
+      store->vstore[i] = (mask[i] & groupbit) ? radius[i] : 0.0;
   }
 }
 
@@ -172,7 +174,6 @@ void FixSinterGrow::init()
   // communication (a full list would be taken by LAMMPS to derive the half lists of
   // other requests, e.g. compute pair/local, for which it has no size method)
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
-
 }
 
 /* ---------------------------------------------------------------------- */
@@ -296,16 +297,50 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
 void FixSinterGrow::pre_force(int)
 {
   grow_local();
-  double **x = atom->x;
+  if (neighbor->ago == 0) record_build();    // the reference of the skin check
+  find_contacts();
+
+  // the contacts hold the neighbours' radii of the last step (a Jacobi sweep), so each
+  // radius can be replaced as it is solved
   double *radius = atom->radius;
   const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
   const double *a0 = store->vstore;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int k = i * MAX_CONTACTS;
+    const auto root = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k]);
+    if (!root.converged && nroot_failed++ == 0)
+      error->warning(FLERR,
+                     "Fix sinter/grow: the radius of atom {} did not converge in {} iterations "
+                     "(last iterate {:.17g}); further such radii are counted, not reported{}",
+                     atom->tag[i], SinterRoot::MAX_ITERATIONS, root.x,
+                     (comm->me == 0) ? "" : fmt::format(" (on MPI rank {})", comm->me));
+    radius[i] = root.x;
+    // pair granular sets the neighbour cutoff (bins, stencils, ghosts) from the radii
+    // at the start of a run: a contact of two grown spheres lies within it while
+    // 2 a <= cutneighmax, i.e. while the growth in a run stays below half the skin
+    if (2.0 * radius[i] > neighbor->cutneighmax)
+      error->one(FLERR,
+                 "Fix sinter/grow: atom {} grew to radius {:.6g} ({:.6g} a0), beyond half the "
+                 "neighbour cutoff {:.6g} of this run: use a larger skin (neighbor command) or "
+                 "shorter runs",
+                 atom->tag[i], radius[i], radius[i] / a0[i], neighbor->cutneighmax);
+  }
+  comm->forward_comm(this);
+}
 
-  if (neighbor->ago == 0) record_build();    // the reference of the skin check
+/* ----------------------------------------------------------------------
+   the contacts of each owned atom of the group: centre distance and the
+   other radius (-1: a wall plane); a pair of owned atoms is listed once, for
+   both; a wall contact at the contact point of the wall fix's last evaluation
+------------------------------------------------------------------------- */
 
-  // the contacts of each owned atom of the group: centre distance and the other radius
-  // (-1: a wall plane); a pair of owned atoms is listed once, for both
+void FixSinterGrow::find_contacts()
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
   std::fill(ncontact.begin(), ncontact.begin() + nlocal, 0);
   auto add = [&](int i, double r, double rj) {
     if (i >= nlocal || !(mask[i] & groupbit)) return;
@@ -328,7 +363,6 @@ void FixSinterGrow::pre_force(int)
       add(j, r, radius[i]);
     }
   }
-  // wall contacts: the contact point of the wall fix's last evaluation
   for (auto *w : walls)
     for (int i = 0; i < nlocal; i++) {
       const double *c = w->array_atom[i];
@@ -337,31 +371,6 @@ void FixSinterGrow::pre_force(int)
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
       if (r < radius[i]) add(i, r, -1.0);
     }
-
-  // the contacts hold the neighbours' radii of the last step (a Jacobi sweep), so each
-  // radius can be replaced as it is solved
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const int k = i * MAX_CONTACTS;
-    const auto root = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k]);
-    if (!root.converged && nroot_failed++ == 0)
-      error->warning(FLERR,
-                     "Fix sinter/grow: the radius of atom {} did not converge in {} iterations "
-                     "(last iterate {:.17g}); further such radii are counted, not reported{}",
-                     atom->tag[i], SinterRoot::MAX_ITERATIONS, root.x,
-                     (comm->me == 0) ? "" : fmt::format(" (on MPI rank {})", comm->me));
-    radius[i] = root.x;
-    // pair granular sets the neighbour cutoff (bins, stencils, ghosts) from the radii
-    // at the start of a run: a contact of two grown spheres lies within it while
-    // 2 a <= cutneighmax, i.e. while the growth in a run stays below half the skin
-    if (2.0 * radius[i] > neighbor->cutneighmax)
-      error->one(FLERR,
-                 "Fix sinter/grow: atom {} grew to radius {:.6g} ({:.6g} a0), beyond half the "
-                 "neighbour cutoff {:.6g} of this run: use a larger skin (neighbor command) or "
-                 "shorter runs",
-                 atom->tag[i], radius[i], radius[i] / a0[i], neighbor->cutneighmax);
-  }
-  comm->forward_comm(this);
 }
 
 /* ---------------------------------------------------------------------- */

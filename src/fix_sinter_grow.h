@@ -64,15 +64,16 @@ class FixSinterGrow : public Fix {
   std::vector<std::string> wall_ids;    // fix wall/gran (with contacts) of the walls
   std::vector<class Fix *> walls;
   class NeighList *list;
-  double **xbuild, *rbuild;             // positions and radii at the last build
-  std::vector<int> ncontact;            // contacts of each owned atom
-  std::vector<double> cdist, cradius;   // their distances and other radii (-1: wall)
+  double **xbuild, *rbuild;              // positions and radii at the last build
+  std::vector<int> ncontact;             // contacts of each owned atom
+  std::vector<double> cdist, cradius;    // their distances and other radii (-1: wall)
   int nmax;
-  bigint nforced;                       // rebuilds forced by growth
-  bigint natoms0;                       // atoms when the fix was defined
-  bigint nroot_failed;                  // radii whose root did not converge
+  bigint nforced;         // rebuilds forced by growth
+  bigint natoms0;         // atoms when the fix was defined
+  bigint nroot_failed;    // radii whose root did not converge
   void grow_local();
   void record_build();
+  void find_contacts();
 };
 
 }    // namespace LAMMPS_NS

@@ -172,7 +172,8 @@ void GranSubModNormalSinter::read_reference_size(int index)
 void GranSubModNormalSinter::require(bool ok, const char *coeff, double value,
                                      const std::string &range) const
 {
-  if (!ok) error->all(FLERR, "Illegal {} normal model: {} = {} must be {}", name, coeff, value, range);
+  if (!ok)
+    error->all(FLERR, "Illegal {} normal model: {} = {} must be {}", name, coeff, value, range);
 }
 
 /* ----------------------------------------------------------------------

@@ -52,7 +52,7 @@ namespace Granular_NS {
     static double neck_radius(double r1, double r2, double delta);
 
     static constexpr double NULL_COEFF = -1.0;    // what GranularModel stores for "NULL"
-    static void cite(class LAMMPS *);              // the paper, for every style of the package
+    static void cite(class LAMMPS *);             // the paper, for every style of the package
 
    protected:
     double k1, kcrit, kc, phi, psi, fa, tau_s, n;       // coefficients
@@ -65,9 +65,9 @@ namespace Granular_NS {
     void read_reference_size(int index);
     void require(bool ok, const char *coeff, double value, const std::string &range) const;
     double size_factor(double rp) const { return (inv_rp_ref > 0.0) ? rp * inv_rp_ref : 1.0; }
-    int psi_case;                // which closed form the plastic branches use
-    double dt_warned;            // time step of the last time-step warning (0: none yet)
-    bigint growth_checked;       // first step of the run checked for fix sinter/grow
+    int psi_case;                   // which closed form the plastic branches use
+    double dt_warned;               // time step of the last time-step warning (0: none yet)
+    bigint growth_checked;          // first step of the run checked for fix sinter/grow
     mutable bigint nroot_failed;    // roots of the laws that did not converge
 
     // the force loop for one psi case and sintering exponent case, chosen in
@@ -97,8 +97,8 @@ namespace Granular_NS {
     // one sintering step of length dt at elasto-plastic force fep (paper eq. 4), with
     // rate = 1/(f_a tau) and exponent e (NS: the compiled case of e, 0: any)
     template <int NS>
-    double sinter_step(double delta_p, double rp, double inv_rp, double fep, double rate,
-                       double dt, double e, double inv_e, double phi_e) const;
+    double sinter_step(double delta_p, double rp, double inv_rp, double fep, double rate, double dt,
+                       double e, double inv_e, double phi_e) const;
     // k(delta_p) of x = delta_p / r_p
     template <int PSI> double stiffness(double x) const;
     double loading_plastic_overlap(double delta, double dpc) const;

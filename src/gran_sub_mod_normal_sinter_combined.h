@@ -67,8 +67,9 @@ namespace Granular_NS {
     }
     void mix_coeffs(double *icoeffs, double *jcoeffs) override
     {
-      this->mix_combined_law(combined_index, icoeffs, jcoeffs,
-                             [&](double *ci, double *cj) { Law::mix_coeffs(ci, cj); });
+      this->mix_combined_law(combined_index, icoeffs, jcoeffs, [&](double *ci, double *cj) {
+        Law::mix_coeffs(ci, cj);
+      });
       this->coeffs_to_local();
     }
 

@@ -97,7 +97,8 @@ void GranSubModNormalSinterGlass::mix_coeffs(double *icoeffs, double *jcoeffs)
   for (int i = 0; i < num_coeffs; i++) coeffs[i] = mix_geom(icoeffs[i], jcoeffs[i]);
   if (icoeffs[0] != jcoeffs[0] || icoeffs[2] != jcoeffs[2]) {
     const double nu = 0.5 * (icoeffs[2] + jcoeffs[2]);
-    coeffs[0] = 2.0 * (1.0 - nu * nu) * mix_stiffnessE(icoeffs[0], jcoeffs[0], icoeffs[2], jcoeffs[2]);
+    coeffs[0] =
+        2.0 * (1.0 - nu * nu) * mix_stiffnessE(icoeffs[0], jcoeffs[0], icoeffs[2], jcoeffs[2]);
     coeffs[2] = nu;
   }
   coeffs_to_local();
@@ -126,7 +127,11 @@ double GranSubModNormalSinterGlass::frozen_rest_overlap(const double *history) c
   const double glo = g(lo), ghi = g(hi);
   if (glo <= 0.0) return lo;
   if (ghi > 0.0) return hi;
-  const auto d0 = SinterRoot::falsi([&](double x) { return g(x); }, lo, hi, glo, ghi);
+  const auto d0 = SinterRoot::falsi(
+      [&](double x) {
+        return g(x);
+      },
+      lo, hi, glo, ghi);
   if (!d0.converged) root_failed("rest overlap of the frozen neck", d0.x);
   return d0.x;
 }

@@ -51,8 +51,7 @@ namespace SinterRoot {
         hi = x;
       double next = x - fx / df;
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      const bool done =
-          fabs(next - x) <= TOLERANCE * fabs(next) || hi - lo <= TOLERANCE * fabs(hi);
+      const bool done = fabs(next - x) <= TOLERANCE * fabs(next) || hi - lo <= TOLERANCE * fabs(hi);
       x = next;
       if (done) return {x, true};
     }

@@ -202,8 +202,8 @@ struct PairSample {
 };
 
 inline std::vector<PairSample> free_pair_run(double r1, double r2, double d0,
-                                             const std::string &words, double t_end,
-                                             int nsamples, const std::string &temperature = "",
+                                             const std::string &words, double t_end, int nsamples,
+                                             const std::string &temperature = "",
                                              const std::vector<std::string> &extra = {})
 {
   const double dt = 0.005;
@@ -215,18 +215,19 @@ inline std::vector<PairSample> free_pair_run(double r1, double r2, double d0,
         "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular"});
   if (!temperature.empty())
     cmds(lmp, {TEMPERATURE_PROPERTY, "set group all temperature " + temperature});
-  cmds(lmp, {"pair_coeff * * " + words + (temperature.empty() ? "" : " heat none"),
-             "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep " + num(dt),
-             "compute pl all pair/local p13", "compute pr all reduce max c_pl inputs local",
-             "thermo_style custom step c_pr", "thermo 1000000000"});
+  cmds(lmp,
+       {"pair_coeff * * " + words + (temperature.empty() ? "" : " heat none"), "neighbor 0.5 bin",
+        "fix 1 all nve/sphere", "timestep " + num(dt), "compute pl all pair/local p13",
+        "compute pr all reduce max c_pl inputs local", "thermo_style custom step c_pr",
+        "thermo 1000000000"});
   cmds(lmp, extra);
   if (!temperature.empty()) cmd(lmp, "fix heat all heat/flow constant 1");
   std::vector<PairSample> out;
   const long chunk = std::lround(t_end / dt) / nsamples;
   for (int k = 1; k <= nsamples; k++) {
     cmd(lmp, "run " + std::to_string(chunk) + " post no");
-    out.push_back({eval(lmp, "time"), eval(lmp, "c_pr"), gather(lmp, "x", 3),
-                   gather(lmp, "radius", 1)});
+    out.push_back(
+        {eval(lmp, "time"), eval(lmp, "c_pr"), gather(lmp, "x", 3), gather(lmp, "radius", 1)});
   }
   delete lmp;
   return out;
@@ -250,8 +251,8 @@ inline Packing family_packing(const std::string &style, const std::string &newto
   const std::string suffix = std::string(size ? " 1.0" : "") + (combined ? " 30 3 1" : "");
   auto law = [&](std::string line) {
     const auto at = line.find(base);
-    if (at == std::string::npos || line.find("pair_coeff") == std::string::npos &&
-                                       line.find("wall/gran") == std::string::npos)
+    if (at == std::string::npos ||
+        line.find("pair_coeff") == std::string::npos && line.find("wall/gran") == std::string::npos)
       return line;
     line.insert(line.find(" damping", at), suffix);
     line.replace(at, base.size(), style + " ");
@@ -261,8 +262,9 @@ inline Packing family_packing(const std::string &style, const std::string &newto
   for (const auto &line : p.system) {
     system.push_back(law(line));
     if (size && line.rfind("set type 1 density", 0) == 0)
-      system.insert(system.end(), {"variable d atom 1.8+0.04*((id*7)%11)",
-                                   "set group all diameter v_d", "set group all density 0.2387"});
+      system.insert(system.end(),
+                    {"variable d atom 1.8+0.04*((id*7)%11)", "set group all diameter v_d",
+                     "set group all density 0.2387"});
   }
   p.system = system;
   for (auto &line : p.restored) line = law(line);

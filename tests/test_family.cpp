@@ -26,15 +26,15 @@ const std::string SINTER = "100 5 1000 50 0.3 1 1 20 1";    // k1 eta kcrit kc p
 const std::string WLF = " " + WLF_PACKING;                  // T_ref C1 C2
 const std::string REST = " damping velocity tangential linear_history 40 0.5 0.5";
 const std::string ROLL = " rolling neck 500 0.3";
-const std::string GLASS = "3000 0.5 0.35 40 100 1";         // E eta nu sigma_b p_y f_a
+const std::string GLASS = "3000 0.5 0.35 40 100 1";    // E eta nu sigma_b p_y f_a
 const std::string GLASS_REST =
     " damping viscoelastic tangential mindlin NULL 0.5 0.5 rolling neck NULL 0.3";
 
 struct Case {
-  std::string law;      // the words after pair_coeff I J
-  std::string cooled;   // "": none; else the law issued after the first half (sinter/glass)
-  bool wlf = false;     // per-atom temperatures and heat none
-  bool grow = false;    // fix sinter/grow
+  std::string law;       // the words after pair_coeff I J
+  std::string cooled;    // "": none; else the law issued after the first half (sinter/glass)
+  bool wlf = false;      // per-atom temperatures and heat none
+  bool grow = false;     // fix sinter/grow
 };
 
 std::vector<Case> family()
@@ -47,12 +47,12 @@ std::vector<Case> family()
   c.push_back({"sinter/wlf/size " + SINTER + WLF + " 2.0" + REST + ROLL + " heat none", "", true});
   c.push_back({"sinter/combined " + SINTER + " 30 3 0" + REST + ROLL, ""});
   c.push_back({"sinter/combined " + SINTER + " NULL NULL 1" + REST + ROLL, "", false, true});
-  c.push_back(
-      {"sinter/wlf/combined " + SINTER + WLF + " 30 3 1" + REST + ROLL + " heat none", "", true, true});
+  c.push_back({"sinter/wlf/combined " + SINTER + WLF + " 30 3 1" + REST + ROLL + " heat none", "",
+               true, true});
   c.push_back({"sinter/size/combined " + SINTER + " 2.0 30 3 1" + REST + ROLL, "", false, true});
-  c.push_back({"sinter/wlf/size/combined " + SINTER + WLF + " 2.0 30 3 1" + REST + ROLL +
-                   " heat none",
-               "", true, true});
+  c.push_back(
+      {"sinter/wlf/size/combined " + SINTER + WLF + " 2.0 30 3 1" + REST + ROLL + " heat none", "",
+       true, true});
   c.push_back({"sinter " + SINTER + REST + ROLL, "sinter/glass " + GLASS + GLASS_REST});
   c.push_back({"sinter/size " + SINTER + " 2.0" + REST + ROLL,
                "sinter/glass/size " + GLASS + " 2.0" + GLASS_REST});
@@ -72,9 +72,10 @@ State two_types(const Case &c, bool explicit_pairs, const std::string &law2 = ""
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-4 6 -4 4 -4 4", 2));
   if (c.wlf) cmd(lmp, TEMPERATURE_PROPERTY);
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 2 single 1.85 0.1 0",
-             "set type 1 diameter 2.0", "set type 2 diameter 1.8", "set group all density 1.0",
-             "velocity all set 0 0 0", "set atom 2 omega 0.3 2 1", "pair_style granular"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 2 single 1.85 0.1 0",
+        "set type 1 diameter 2.0", "set type 2 diameter 1.8", "set group all density 1.0",
+        "velocity all set 0 0 0", "set atom 2 omega 0.3 2 1", "pair_style granular"});
   if (c.wlf) cmds(lmp, {"set atom 1 temperature 395", "set atom 2 temperature 404"});
   auto coeffs = [&](const std::string &law, const std::string &other) {
     if (explicit_pairs) {
@@ -85,8 +86,9 @@ State two_types(const Case &c, bool explicit_pairs, const std::string &law2 = ""
       cmd(lmp, "pair_coeff * * " + law);
   };
   coeffs(c.law, law2);
-  cmds(lmp, {"neighbor 0.5 bin", "fix 1 all nve/sphere", "fix push all addforce -0.5 0 0",
-             "timestep 0.005"});
+  cmds(lmp,
+       {"neighbor 0.5 bin", "fix 1 all nve/sphere", "fix push all addforce -0.5 0 0",
+        "timestep 0.005"});
   if (c.grow) cmd(lmp, "fix grow all sinter/grow");
   if (c.wlf) cmd(lmp, "fix heat all heat/flow constant 1");
   cmd(lmp, "run 300 post no");
@@ -128,9 +130,10 @@ TEST(Family, RollingNeckNullMixesToTheNormalModelsModulus)
   auto torque = [&](bool explicit_pairs) {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-4 6 -4 4 -4 4", 2));
-    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 2 single 1.99 0 0",
-               "set type 1 diameter 2.0", "set type 2 diameter 2.0", "set group all density 1.0",
-               "velocity all set 0 0 0", "set atom 2 omega 0 0.01 0", "pair_style granular"});
+    cmds(lmp,
+         {"create_atoms 1 single 0 0 0", "create_atoms 2 single 1.99 0 0",
+          "set type 1 diameter 2.0", "set type 2 diameter 2.0", "set group all density 1.0",
+          "velocity all set 0 0 0", "set atom 2 omega 0 0.01 0", "pair_style granular"});
     if (explicit_pairs)
       cmds(lmp, {"pair_coeff 1 1 " + c.law, "pair_coeff 2 2 " + c.law});
     else
@@ -154,17 +157,18 @@ TEST(Family, MixedMaterialsFollowTheMixingRules)
   const double E1 = 3000, nu1 = 0.35, E2 = 5000, nu2 = 0.25;
   const double estar = 1.0 / ((1 - nu1 * nu1) / E1 + (1 - nu2 * nu2) / E2);
   auto glass = [](double E, double nu) {
-    return "sinter/glass " + num(E) + " 0 " + num(nu) + " 40 1e9 1 damping viscoelastic "
+    return "sinter/glass " + num(E) + " 0 " + num(nu) +
+        " 40 1e9 1 damping viscoelastic "
         "tangential linear_nohistory 0 0";
   };
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-4 6 -4 4 -4 4", 2));
   const double delta = 0.01;
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 2 single " + num(2.0 - delta) + " 0 0",
-             "set type 1 diameter 2.0", "set type 2 diameter 2.0", "set group all density 1.0",
-             "velocity all set 0 0 0", "pair_style granular", "pair_coeff 1 1 " + glass(E1, nu1),
-             "pair_coeff 2 2 " + glass(E2, nu2), "neighbor 0.5 bin", "timestep 1e-6",
-             "run 0 post no"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 2 single " + num(2.0 - delta) + " 0 0",
+        "set type 1 diameter 2.0", "set type 2 diameter 2.0", "set group all density 1.0",
+        "velocity all set 0 0 0", "pair_style granular", "pair_coeff 1 1 " + glass(E1, nu1),
+        "pair_coeff 2 2 " + glass(E2, nu2), "neighbor 0.5 bin", "timestep 1e-6", "run 0 post no"});
   const double f = -gather(lmp, "f", 3)[0];
   const double hertz = 4.0 / 3.0 * estar * std::sqrt(0.5) * std::pow(delta, 1.5);
   report("sinter/glass, mixed materials: force / Hertz of the pair's E* - 1", f / hertz - 1);
@@ -211,14 +215,15 @@ TEST(Family, SizeAtTheReferenceRadiusIsTheFixedLaw)
 {
   for (const std::string &tail : {std::string(" 30 3 0"), std::string(" NULL NULL 0")}) {
     std::vector<State> s;
-    for (const std::string &style : {"sinter/combined " + SINTER + tail,
-                                     "sinter/size/combined " + SINTER + " 1.0" + tail}) {
+    for (const std::string &style :
+         {"sinter/combined " + SINTER + tail, "sinter/size/combined " + SINTER + " 1.0" + tail}) {
       auto *lmp = open_lammps();
       cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
-      cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
-                 "set type 1 diameter 2.0", "set group all density 1.0", "pair_style granular",
-                 "pair_coeff * * " + style + REST, "neighbor 0.5 bin", "fix 1 all nve/sphere",
-                 "timestep 0.005", "run 500 post no"});
+      cmds(lmp,
+           {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
+            "set type 1 diameter 2.0", "set group all density 1.0", "pair_style granular",
+            "pair_coeff * * " + style + REST, "neighbor 0.5 bin", "fix 1 all nve/sphere",
+            "timestep 0.005", "run 500 post no"});
       s.push_back({gather(lmp, "x", 3), {}, {}});
       delete lmp;
     }
@@ -263,10 +268,11 @@ TEST(Family, GrowthWithoutTheFixIsAWarning)
   for (const bool with_fix : {false, true}) {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
-    cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
-               "set type 1 diameter 2.0", "set group all density 1.0", "pair_style granular",
-               "pair_coeff * * sinter/combined " + SINTER + " NULL NULL 1" + REST,
-               "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep 0.005"});
+    cmds(lmp,
+         {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0", "set type 1 diameter 2.0",
+          "set group all density 1.0", "pair_style granular",
+          "pair_coeff * * sinter/combined " + SINTER + " NULL NULL 1" + REST, "neighbor 0.5 bin",
+          "fix 1 all nve/sphere", "timestep 0.005"});
     if (with_fix) cmd(lmp, "fix grow all sinter/grow");
     const std::string log = log_of(lmp, {"run 10 post no", "run 10 post no"});
     const std::string warning = "growth = 1 (Pokluda's rate for growing radii) without a fix "
@@ -283,11 +289,12 @@ TEST(Family, TwoGrowthFixesOnOneAtomAreAnError)
 {
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
-             "set type 1 diameter 2.0", "set group all density 1.0", "pair_style granular",
-             "pair_coeff * * sinter/combined " + SINTER + " NULL NULL 1" + REST,
-             "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep 0.005", "group left id 1",
-             "group right id 2", "fix g1 left sinter/grow", "fix g2 right sinter/grow"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0", "set type 1 diameter 2.0",
+        "set group all density 1.0", "pair_style granular",
+        "pair_coeff * * sinter/combined " + SINTER + " NULL NULL 1" + REST, "neighbor 0.5 bin",
+        "fix 1 all nve/sphere", "timestep 0.005", "group left id 1", "group right id 2",
+        "fix g1 left sinter/grow", "fix g2 right sinter/grow"});
   EXPECT_EQ(error_of(lmp, "run 1 post no"), "");    // disjoint groups: one fix per atom
   cmd(lmp, "fix g3 all sinter/grow");
   const std::string err = error_of(lmp, "run 1 post no");
@@ -302,11 +309,11 @@ TEST(Family, GlassFreezesTheNeckOnTheFirstRealStep)
   const double k1 = 1000, kcrit = 10000, phi = 0.2, fa = 1.0;
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
-             "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
-             "pair_style granular",
-             "pair_coeff * * " + sinter_model(k1, 0, kcrit, 500, phi, 1, fa, "NULL", 1),
-             "neighbor 1.0 bin", "timestep 1e-9", "run 1 post no"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0", "set type 1 diameter 2.0",
+        "set type 1 density 1.0", "velocity all set 0 0 0", "pair_style granular",
+        "pair_coeff * * " + sinter_model(k1, 0, kcrit, 500, phi, 1, fa, "NULL", 1),
+        "neighbor 1.0 bin", "timestep 1e-9", "run 1 post no"});
   auto force_at = [&](double delta) {
     cmd(lmp, "set atom 2 x " + num(2.0 - delta));
     cmd(lmp, "velocity all set 0 0 0");
@@ -315,11 +322,12 @@ TEST(Family, GlassFreezesTheNeckOnTheFirstRealStep)
   };
   const double f_sinter = force_at(0.08);    // the sintered force at 0.08 (unloading)
   force_at(0.1);
-  cmd(lmp, "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping velocity tangential "
-           "linear_nohistory 0 0");
+  cmd(lmp,
+      "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping velocity tangential "
+      "linear_nohistory 0 0");
   cmd(lmp, "set atom 2 x " + num(2.0 - 0.1));
-  cmd(lmp, "run 0 post no");                 // setup at 0.1: no history written
-  const double f_glass = force_at(0.08);     // the first real step freezes the neck at 0.08
+  cmd(lmp, "run 0 post no");                // setup at 0.1: no history written
+  const double f_glass = force_at(0.08);    // the first real step freezes the neck at 0.08
   report("sinter -> sinter/glass at the first real step: force change", f_glass / f_sinter - 1);
   EXPECT_NEAR(f_glass / f_sinter, 1.0, 1e-9);
   delete lmp;
@@ -332,14 +340,15 @@ TEST(Family, GlassHandsOnTheFlattenedRadius)
 {
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
-  cmds(lmp, {TEMPERATURE_PROPERTY, "create_atoms 1 single 0 0 0",
-             "create_atoms 1 single 1.95 0 0", "set type 1 diameter 2.0", "set type 1 density 1.0",
-             "set atom 1 temperature 300", "set atom 2 temperature 310", "pair_style granular",
-             "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping velocity tangential "
-             "linear_nohistory 0 0 heat radius 2.5",
-             "neighbor 1.0 bin", "timestep 1e-9", "fix heat all heat/flow constant 1",
-             "compute pl all pair/local p15", "compute a all reduce max c_pl inputs local",
-             "thermo_style custom step c_a", "run 0 post no"});
+  cmds(lmp,
+       {TEMPERATURE_PROPERTY, "create_atoms 1 single 0 0 0", "create_atoms 1 single 1.95 0 0",
+        "set type 1 diameter 2.0", "set type 1 density 1.0", "set atom 1 temperature 300",
+        "set atom 2 temperature 310", "pair_style granular",
+        "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping velocity tangential "
+        "linear_nohistory 0 0 heat radius 2.5",
+        "neighbor 1.0 bin", "timestep 1e-9", "fix heat all heat/flow constant 1",
+        "compute pl all pair/local p15", "compute a all reduce max c_pl inputs local",
+        "thermo_style custom step c_a", "run 0 post no"});
   const double a = eval(lmp, "c_a");
   const double hertz_a = std::sqrt(0.5 * 0.05);
   const double q = gather(lmp, "heatflow", 1)[0];
@@ -355,19 +364,20 @@ TEST(Family, NeckRadiusReportsThePermanentOverlapOfEachStyle)
 {
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
-             "set type 1 diameter 2.0", "set type 1 density 1.0", "velocity all set 0 0 0",
-             "pair_style granular", "pair_coeff * * " + sinter_model(1000, 0, 10000, 500, 0.2, 1,
-                                                                       1.0, "NULL", 1),
-             "neighbor 1.0 bin", "timestep 1e-9", "compute neck all neck/radius",
-             "compute pl all pair/local p13", "compute dp all reduce max c_pl inputs local",
-             "thermo_style custom step c_neck[4] c_dp", "run 1 post no"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0", "set type 1 diameter 2.0",
+        "set type 1 density 1.0", "velocity all set 0 0 0", "pair_style granular",
+        "pair_coeff * * " + sinter_model(1000, 0, 10000, 500, 0.2, 1, 1.0, "NULL", 1),
+        "neighbor 1.0 bin", "timestep 1e-9", "compute neck all neck/radius",
+        "compute pl all pair/local p13", "compute dp all reduce max c_pl inputs local",
+        "thermo_style custom step c_neck[4] c_dp", "run 1 post no"});
   const double dp = eval(lmp, "c_dp");
   EXPECT_GT(dp, 0.0);
   EXPECT_NEAR(eval(lmp, "c_neck[4]"), dp / 1.0, 1e-15);
-  cmds(lmp, {"pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping velocity tangential "
-             "linear_nohistory 0 0",
-             "set atom 2 x 1.92", "run 1 post no"});
+  cmds(lmp,
+       {"pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping velocity tangential "
+        "linear_nohistory 0 0",
+        "set atom 2 x 1.92", "run 1 post no"});
   const double d0 = eval(lmp, "c_dp");
   EXPECT_NE(d0, dp);
   EXPECT_NEAR(eval(lmp, "c_neck[4]"), d0 / 1.0, 1e-15);
@@ -388,7 +398,11 @@ TEST(RootFinder, ConvergesAndReportsWhatDoesNot)
       0.0, 2.0, 2.0);
   EXPECT_TRUE(n.converged);
   EXPECT_NEAR(n.x, std::sqrt(2.0), 4e-16);
-  const Root f = falsi([](double x) { return 2.0 - x * x; }, 0.0, 2.0, 2.0, -2.0);
+  const Root f = falsi(
+      [](double x) {
+        return 2.0 - x * x;
+      },
+      0.0, 2.0, 2.0, -2.0);
   EXPECT_TRUE(f.converged);
   EXPECT_NEAR(f.x, std::sqrt(2.0), 4e-16);
   const Root bad = newton(

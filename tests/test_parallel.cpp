@@ -55,7 +55,8 @@ const double PERIODIC[3] = {6 * 1.95, 6 * 1.95, 0.0};
 // newton setting and processor grid of the runs on all ranks
 std::vector<std::pair<std::string, std::string>> grids()
 {
-  if (world_size() == 4) return {{"on", "2 2 1"}, {"off", "2 2 1"}, {"on", "4 1 1"}, {"off", "4 1 1"}};
+  if (world_size() == 4)
+    return {{"on", "2 2 1"}, {"off", "2 2 1"}, {"on", "4 1 1"}, {"off", "4 1 1"}};
   return {{"on", "2 1 1"}, {"off", "1 2 1"}};
 }
 
@@ -192,8 +193,9 @@ TEST(Parallel, NeckRadiusLeavesTheTrajectoryAsItIs)
     const auto p = family_packing("sinter/combined", "on", grids()[0].second, 6, 3);
     cmds(lmp, p.system);
     cmds(lmp, p.dynamics);
-    cmds(lmp, {"fix press all press/berendsen x 0 0 0.5 y 0 0 0.5 couple xy modulus 500",
-               "thermo " + every, "run 1000"});
+    cmds(lmp,
+         {"fix press all press/berendsen x 0 0 0.5 y 0 0 0.5 couple xy modulus 500",
+          "thermo " + every, "run 1000"});
     r.push_back(collect(lmp));
     lx = eval(lmp, "lx");
     delete lmp;
@@ -240,8 +242,9 @@ Result run_glass(const std::string &sintered, const std::string &glass, MPI_Comm
 
 TEST(Parallel, CooledPackingOnAllRanksMatchesOneRank)
 {
-  for (const auto &styles : {std::pair<std::string, std::string>{"sinter", "sinter/glass 3000 80 "
-                                                                            "0.35 40 100 1"},
+  for (const auto &styles : {std::pair<std::string, std::string>{"sinter",
+                                                                 "sinter/glass 3000 80 "
+                                                                 "0.35 40 100 1"},
                              {"sinter/size", "sinter/glass/size 3000 80 0.35 40 100 1 1.0"}}) {
     const Result on1 = expect_ranks_match_one(
         [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
@@ -293,4 +296,3 @@ TEST(Parallel, PeriodicImagesCountedOnce)
 }
 
 }    // namespace
-
