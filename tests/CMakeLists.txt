@@ -123,3 +123,6 @@ add_test(NAME progress_size
 set_tests_properties(progress_size PROPERTIES PROCESSORS 2)
 # every figure the READMEs and doc pages state from a reference run, recomputed from that file
 add_test(NAME doc_figures COMMAND ${SINTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_figures.py ${PROJECT_SOURCE_DIR})
+
+# the verification cases in LAMMPS's unittest/granular format, run by its DEM driver (tests/granular/README.md)
+add_subdirectory(granular)

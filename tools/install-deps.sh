@@ -6,6 +6,7 @@ set -euo pipefail
 pkgs=(build-essential cmake git ca-certificates xz-utils dpkg-dev
   libopenmpi-dev openmpi-bin libfftw3-dev libgtest-dev
   libpng-dev libjpeg-dev zlib1g-dev
+  libyaml-dev libgmock-dev    # LAMMPS's unittest/granular DEM driver (tests/granular) reads YAML cases and uses GMock
   python3 python3-numpy python3-matplotlib)
 missing=()
 for p in "${pkgs[@]}"; do
