@@ -9,6 +9,8 @@
 
 #include "lammps_fixture.h"
 
+#include "error.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -253,6 +255,25 @@ TEST(Parallel, CooledPackingOnAllRanksMatchesOneRank)
         styles.second.substr(0, styles.second.find(' ')) + " + rolling neck");
     EXPECT_GT(on1.neck[2], 100.0);
   }
+}
+
+// a contact too stiff for the time step on a rank other than 0: LAMMPS's own warning
+// (counted, thermo_modify warn) on that rank, none on rank 0
+TEST(Parallel, WarningOnAnotherRankIsLammpsWarning)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
+             "processors " + grids()[0].second, "region box block -4 6 -4 4 -4 4",
+             "create_box 1 box", "create_atoms 1 single 3 2 0", "create_atoms 1 single 4.9 2 0",
+             "set type 1 diameter 2.0", "set type 1 density 1.0", "pair_style granular",
+             "pair_coeff * * " + sinter_model(1000, 0, 1e6, 500, 0.2, 1, 1.0, "NULL", 1),
+             "neighbor 0.5 bin", "fix 1 all nve/sphere", "timestep 0.05", "run 1 post no"});
+  const long mine = lmp->error->get_numwarn();
+  long all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  if (world_rank() == 0) EXPECT_EQ(mine, 0);
+  EXPECT_GE(all, 1);
+  delete lmp;
 }
 
 // two spheres in a periodic box of length 3.9 touch twice (directly and
