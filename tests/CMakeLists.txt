@@ -126,3 +126,7 @@ add_test(NAME doc_figures COMMAND ${SINTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/c
 
 # the verification cases in LAMMPS's unittest/granular format, run by its DEM driver (tests/granular/README.md)
 add_subdirectory(granular)
+# the first input of doc/Howto_sinter.rst, run as printed: the free pair's closed form,
+# and the page's statements about it recomputed from the script's numbers
+add_test(NAME howto_input COMMAND ${SINTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_howto.py
+  $<TARGET_FILE:lmp> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/howto_input)
