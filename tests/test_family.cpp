@@ -384,6 +384,48 @@ TEST(Family, NeckRadiusReportsThePermanentOverlapOfEachStyle)
   delete lmp;
 }
 
+// every style of the package registers the paper with LAMMPS's citation reminder
+TEST(Family, EveryStyleCitesThePaper)
+{
+  const std::string doi = "doi:10.1051/epjconf/201714013012";
+  const std::string law = "sinter " + SINTER + REST;
+  const std::vector<std::string> setup = {"create_atoms 1 single 0 0 0", "set type 1 diameter 2",
+                                          "set type 1 density 1", "pair_style granular"};
+  struct Style {
+    std::string name;
+    std::vector<std::string> commands;
+  };
+  std::vector<Style> styles;
+  for (const Case &c : family()) {
+    const std::string law_c = c.cooled.empty() ? c.law : c.cooled;
+    styles.push_back({law_c.substr(0, law_c.find(' ')), {"pair_coeff * * " + law_c}});
+  }
+  styles.push_back({"rolling neck", {"pair_coeff * * hooke 100 0 " + REST + ROLL}});
+  styles.push_back(
+      {"fix sinter/grow", {"pair_coeff * * hooke 100 0 " + REST, "fix g all sinter/grow"}});
+  styles.push_back({"compute neck/radius", {"compute n all neck/radius"}});
+  styles.push_back({"compute indenter/force",
+                    {"pair_coeff * * hooke 100 0 " + REST,
+                     "fix w all wall/gran granular hooke 100 0" + REST + " zplane -2 NULL",
+                     "compute f all indenter/force w"}});
+  for (const Style &st : styles) {
+    const std::string file = "test_family_cite.txt";
+    const char *args[] = {"lmp",     "-log", "none",  "-echo",     "none",
+                          "-screen", "none", "-cite", file.c_str()};
+    auto *lmp = new LAMMPS_NS::LAMMPS(9, const_cast<char **>(args), MPI_COMM_WORLD);
+    cmds(lmp, closed_box("-3 3 -3 3 -3 3"));
+    if (st.name.find("/wlf") != std::string::npos) cmd(lmp, TEMPERATURE_PROPERTY);
+    cmds(lmp, setup);
+    cmds(lmp, st.commands);
+    delete lmp;
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_NE(text.str().find(doi), std::string::npos) << st.name;
+    std::remove(file.c_str());
+  }
+}
+
 // the root finder: Newton and regula falsi to machine precision; a root it cannot
 // reach in MAX_ITERATIONS (every Newton step leaves the bracket, so each is a
 // bisection, and the root is 1e-300 in [0, 1]) is reported as not converged
