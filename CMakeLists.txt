@@ -45,7 +45,14 @@ if(NOT _stamped STREQUAL "${LAMMPS_SOURCE_DIR}")
   endforeach()
   file(WRITE "${_stamp}" "${LAMMPS_SOURCE_DIR}")
 endif()
-include(cmake/patch-lammps.cmake)    # idempotent: rewrites a file only once
+option(SINTER_PATCH_LAMMPS
+  "Apply the LAMMPS bug fixes of cmake/patches to the staged copy (OFF: LAMMPS as released)" ON)
+if(NOT SINTER_PATCH_LAMMPS)
+  message(WARNING "SINTER_PATCH_LAMMPS=OFF: the staged LAMMPS lacks the fixes of cmake/patches; "
+    "this build is for showing that test_upstream fails without them "
+    "(cmake --build <dir> --target test_upstream), not for the package's tests or runs")
+endif()
+include(cmake/patch-lammps.cmake)    # applies cmake/patches/*.patch; touches files only on a change
 
 # This package's sources go into the staged GRANULAR package. configure_file
 # only rewrites a file whose content changed, so an edit recompiles that file

@@ -5,7 +5,9 @@
 # neighbor-history fix IDs, no atom2cut/radii2cut).
 #
 #   cmake/check-lammps-newer.sh          compile this package's sources against
-#                                        the newer headers (about a minute)
+#                                        the newer headers, apply cmake/patches
+#                                        to the newer tree's files and compile
+#                                        those (about a minute)
 #   cmake/check-lammps-newer.sh --full   complete build in build-lammps2026/
 #                                        and the test suite there
 set -euo pipefail
@@ -35,15 +37,32 @@ for f in "$top"/src/*.cpp; do
   c++ -std=c++17 -fsyntax-only -Wall -Wextra -DLAMMPS_SMALLBIG -DOMPI_SKIP_MPICXX -DMPICH_SKIP_MPICXX $mpiflags \
     -I"$top/src" -I"$tree/src" -I"$tree/src/GRANULAR" -I"$work/styles" "$f" || status=1
 done
-# the staging patches (cmake/patch-lammps.cmake) find their text in the newer tree
-mkdir -p "$work/stage/src/GRANULAR"
-for f in GRANULAR/pair_granular.cpp GRANULAR/granular_model.cpp fix_neigh_history.cpp; do
-  cp "$tree/src/$f" "$work/stage/src/$f"
+# the patches of cmake/patches apply to the newer tree: the files they change are
+# copied to a stage and patched there by cmake/patch-lammps.cmake (as the build
+# does), then compiled against the newer headers
+files=$(sed -n 's|^+++ b/\([^[:space:]]*\).*|\1|p' "$top"/cmake/patches/*.patch | sort -u)
+for f in $files; do
+  mkdir -p "$work/stage/$(dirname "$f")"
+  cp "$tree/$f" "$work/stage/$f"
 done
-if cmake -DLAMMPS_STAGE_DIR="$work/stage" -P "$top/cmake/patch-lammps.cmake" 2>&1 | grep -A3 "Warning"; then
+if ! out=$(cmake -DLAMMPS_STAGE_DIR="$work/stage" -P "$top/cmake/patch-lammps.cmake" 2>&1); then
+  echo "$out"; status=1
+fi
+if echo "$out" | grep -A8 "Warning"; then
   echo "a staging patch does not apply to LAMMPS 4 Jul 2026"; status=1
 else
   echo "the staging patches apply to LAMMPS 4 Jul 2026"
+  # granular_model.cpp instantiates every sub-model: its style header lists them
+  mkdir -p "$work/styles-patched"
+  grep -l '^GranSubModStyle(' "$tree"/src/GRANULAR/gran_sub_mod*.h | sed 's|.*/\(.*\)|#include "\1"|' \
+    > "$work/styles-patched/style_gran_sub_mod.h"
+  for f in $files; do
+    case "$f" in *.cpp) ;; *) continue ;; esac
+    echo "compiling patched $f against LAMMPS 4 Jul 2026"
+    c++ -std=c++17 -fsyntax-only -DLAMMPS_SMALLBIG -DOMPI_SKIP_MPICXX -DMPICH_SKIP_MPICXX $mpiflags \
+      -I"$work/stage/src" -I"$work/stage/src/GRANULAR" -I"$tree/src" -I"$tree/src/GRANULAR" \
+      -I"$work/styles-patched" "$work/stage/$f" || status=1
+  done
 fi
-[ $status -eq 0 ] && echo "OK: the package compiles against LAMMPS 4 Jul 2026"
+[ $status -eq 0 ] && echo "OK: the package compiles against LAMMPS 4 Jul 2026, and cmake/patches apply to it"
 exit $status

@@ -1,79 +1,220 @@
-# Fixes applied to the staged LAMMPS copy (never to the user's tree).
+# Fixes to LAMMPS's own files, applied to the staged copy (never to the user's tree).
+#
+# Each fix is a unified diff in cmake/patches/NN-name.patch (paths relative to the
+# LAMMPS top folder, applied with `patch -p1` in file-name order), opening with a
+# bug report for LAMMPS's maintainers; cmake/patches/README.md lists them and the
+# reproducers in tests/test_upstream.cpp.
+#
+# Input: LAMMPS_STAGE_DIR; SINTER_PATCH_LAMMPS (default ON): OFF leaves the staged
+# copy as LAMMPS released it, to show that tests/test_upstream.cpp fails there.
+# Also run as a script (cmake -DLAMMPS_STAGE_DIR=... -P cmake/patch-lammps.cmake,
+# as cmake/check-lammps-newer.sh does).
+#
+# The stage records what was done in LAMMPS_STAGE_DIR/.sinter-patches: a copy of
+# each patch applied (NAME), of each that did not apply (NAME.failed), and the mode
+# (ON/OFF). When the record matches the patch files' diffs and the mode, nothing
+# is touched, so repeated configures recompile nothing. Otherwise the recorded patches
+# are reversed (last first) and the current ones applied (first first): an edited
+# patch file or a switched SINTER_PATCH_LAMMPS takes effect on the next configure.
+# A patch that does not apply (another LAMMPS version, or a fix LAMMPS made itself)
+# leaves its files unchanged, with a WARNING naming it at every configure.
 
-# replace OLD by NEW in FILE once (MARKER: a string of NEW that shows it is done);
-# WARNING is printed when OLD is not found (another LAMMPS version)
-function(sinter_patch file marker old new warning)
-  file(READ "${file}" _text)
-  string(FIND "${_text}" "${marker}" _done)
-  if(_done EQUAL -1)
-    string(REPLACE "${old}" "${new}" _patched "${_text}")
-    if(_patched STREQUAL _text)
-      message(WARNING "${warning}")
-    else()
-      file(WRITE "${file}" "${_patched}")
-    endif()
+if(NOT LAMMPS_STAGE_DIR)
+  message(FATAL_ERROR "patch-lammps.cmake: LAMMPS_STAGE_DIR is not set")
+endif()
+if(NOT DEFINED SINTER_PATCH_LAMMPS)
+  set(SINTER_PATCH_LAMMPS ON)
+endif()
+
+set(_sinter_patch_dir "${CMAKE_CURRENT_LIST_DIR}/patches")
+set(_sinter_record "${LAMMPS_STAGE_DIR}/.sinter-patches")
+if(SINTER_PATCH_LAMMPS)
+  set(_sinter_mode ON)
+else()
+  set(_sinter_mode OFF)
+endif()
+
+# GNU patch (Debian package patch, tools/install-deps.sh): git apply would skip
+# the files of a stage inside another git work tree (a build folder in this clone)
+find_program(SINTER_PATCH_EXECUTABLE NAMES patch)
+if(NOT SINTER_PATCH_EXECUTABLE)
+  message(FATAL_ERROR "patch-lammps.cmake: the program 'patch' is needed to apply "
+    "cmake/patches/*.patch to the staged LAMMPS (Debian: apt-get install patch, "
+    "or tools/install-deps.sh)")
+endif()
+
+file(GLOB _sinter_patches "${_sinter_patch_dir}/*.patch")
+list(SORT _sinter_patches)
+if(NOT CMAKE_SCRIPT_MODE_FILE)
+  # an edited or added patch file re-runs the configure step
+  file(GLOB _sinter_glob CONFIGURE_DEPENDS "${_sinter_patch_dir}/*.patch")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_sinter_patches})
+endif()
+
+# run patch on the stage; RESULT: TRUE if it applied (or would apply, DRY_RUN)
+function(sinter_run_patch patch_file result output)
+  cmake_parse_arguments(P "REVERSE;DRY_RUN" "" "" ${ARGN})
+  set(_args -p1 --force --fuzz=0 --no-backup-if-mismatch --reject-file=-)
+  if(P_REVERSE)
+    list(APPEND _args --reverse)
+  else()
+    list(APPEND _args --forward)
   endif()
+  if(P_DRY_RUN)
+    list(APPEND _args --dry-run)
+  endif()
+  execute_process(COMMAND ${SINTER_PATCH_EXECUTABLE} ${_args} --input=${patch_file}
+    WORKING_DIRECTORY "${LAMMPS_STAGE_DIR}"
+    RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _out)
+  if(_rc EQUAL 0)
+    set(${result} TRUE PARENT_SCOPE)
+  else()
+    set(${result} FALSE PARENT_SCOPE)
+  endif()
+  set(${output} "${_out}" PARENT_SCOPE)
 endfunction()
 
-# pair_style granular keeps its global cutoff in cutoff_global, which settings()
-# sets and write_restart() does not store; read_restart() creates the pair style
-# without calling settings(), so cutoff_global is left uninitialised and the
-# pair's cutoff (and with it the ghost-atom shell) can be garbage after
-# read_restart. Initialising it to -1 ("derive from the particle radii", the
-# value of a plain `pair_style granular`) makes restarted runs behave like the
-# continuous ones. A script that used an explicit global cutoff re-issues
-# `pair_style granular CUTOFF` after read_restart (coefficients are kept).
-sinter_patch("${LAMMPS_STAGE_DIR}/src/GRANULAR/pair_granular.cpp"
-  "cutoff_global = -1; // sinter: restart"
-  "  finitecutflag = 1;\n" "  finitecutflag = 1;\n  cutoff_global = -1; // sinter: restart\n"
-  "pair_granular.cpp: constructor not recognised; restarts may lose the pair cutoff")
+# the first line of a patch file: the bug it fixes
+function(sinter_patch_title patch_file title)
+  file(STRINGS "${patch_file}" _lines LIMIT_COUNT 1)
+  set(${title} "${_lines}" PARENT_SCOPE)
+endfunction()
 
-# A granular sub-model coefficient that is not a number ends in utils::numeric's
-# generic "Expected floating point parameter"; name the coefficient and model.
-set(_old "    else\n      sub_models[model_type]->coeffs[i] = utils::numeric(FLERR, arg[iarg + i], false, lmp);")
-set(_new "    else if (!utils::is_double(arg[iarg + i]))\n      error->all(FLERR, \"Coefficient {} of granular {} model must be a number, not '{}'\",\n                 i + 1, model_name, arg[iarg + i]);\n${_old}")
-sinter_patch("${LAMMPS_STAGE_DIR}/src/GRANULAR/granular_model.cpp" "must be a number, not"
-  "${_old}" "${_new}"
-  "granular_model.cpp: coefficient parser not recognised; non-numeric coefficients get LAMMPS's generic error message")
+# hash of a patch file's diff (from its first "--- " line on): editing the bug
+# report above it changes nothing in the stage
+function(sinter_diff_hash patch_file hash)
+  file(READ "${patch_file}" _text)
+  string(FIND "${_text}" "\n--- " _at)
+  if(_at GREATER -1)
+    string(SUBSTRING "${_text}" ${_at} -1 _text)
+  endif()
+  string(SHA256 _h "${_text}")
+  set(${hash} "${_h}" PARENT_SCOPE)
+endfunction()
 
-# fix neigh/history's write_restart() copies the contact history from the
-# neighbor list into the per-atom arrays (pre_exchange), because during a run
-# the list holds the current values. The write_restart *command* between two
-# runs has just remapped the atoms into the box and rebuilt the ghost atoms
-# (pbc, exchange, borders) without a new neighbor list, so the stale list's ghost
-# indices point at other atoms: contacts across periodic boundaries (and MPI
-# ranks) got the history of other pairs, or none, in the restart file and in the
-# run that continued in the same process. Between runs the per-atom arrays are
-# already current (post_run() copied them, and they move with their atoms), so
-# the copy is made during a run only.
-set(_nh "${LAMMPS_STAGE_DIR}/src/fix_neigh_history.cpp")
-sinter_patch("${_nh}" "sinter: during a run only"
-  "  // back into per-atom arrays prior to packing restart data\n\n  pre_exchange();\n"
-  "  // back into per-atom arrays prior to packing restart data\n  // sinter: during a run only; between runs post_run() did it and the list is stale\n\n  if (update->whichflag) pre_exchange();\n"
-  "fix_neigh_history.cpp: write_restart() not recognised; a write_restart command between runs may hand contacts across periodic boundaries the wrong history")
-sinter_patch("${_nh}" "#include \"update.h\""
-  "#include \"pair.h\"\n" "#include \"pair.h\"\n#include \"update.h\"\n"
-  "fix_neigh_history.cpp: includes not recognised")
+# the files a patch changes (its "+++ b/PATH" lines), relative to the LAMMPS top folder
+function(sinter_patch_files patch_file files)
+  file(STRINGS "${patch_file}" _lines REGEX "^\\+\\+\\+ ")
+  set(_out "")
+  foreach(_l ${_lines})
+    string(REGEX REPLACE "^\\+\\+\\+ b/([^\t ]+).*$" "\\1" _f "${_l}")
+    list(APPEND _out "${_f}")
+  endforeach()
+  list(REMOVE_DUPLICATES _out)
+  set(${files} "${_out}" PARENT_SCOPE)
+endfunction()
 
-# fix neigh/history reads the contact history of a restart file with the number of
-# values per contact of the pair style now defined. A pair style re-issued after
-# read_restart with a sub-model added after those of the file (the cooled layer of
-# examples/indentation adds "rolling neck" to the sintered layer's sinter +
-# linear_history) read the values of the next contacts into the new slots, and one
-# with fewer values (bench/in.force's other models) the values of the wrong
-# contacts. The block of each atom gives the number stored: each contact reads its
-# own values, new slots start at zero, and a WARNING gives both numbers.
-set(_old "  m++;\n\n  // allocate new chunks from ipage_atom,dpage_atom for incoming values\n\n  npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);\n  maxpartner = MAX(maxpartner, npartner[nlocal]);\n  partner[nlocal] = ipage_atom->get(npartner[nlocal]);\n  valuepartner[nlocal] = dpage_atom->get(dnum * npartner[nlocal]);\n  for (int n = 0; n < npartner[nlocal]; n++) {\n    partner[nlocal][n] = static_cast<tagint>(ubuf(extra[nlocal][m++]).i);\n    memcpy(&valuepartner[nlocal][dnum * n], &extra[nlocal][m], dnumbytes);\n    m += dnum;\n  }\n")
-set(_new "  const int nstored = static_cast<int>(extra[nlocal][m]);    // sinter: values in the file\n  m++;\n\n  // allocate new chunks from ipage_atom,dpage_atom for incoming values\n\n  npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);\n  maxpartner = MAX(maxpartner, npartner[nlocal]);\n  partner[nlocal] = ipage_atom->get(npartner[nlocal]);\n  valuepartner[nlocal] = dpage_atom->get(dnum * npartner[nlocal]);\n  const int dfile = (npartner[nlocal] > 0) ? (nstored - 2) / npartner[nlocal] - 1 : dnum;\n  const int dread = (dfile < dnum) ? dfile : dnum;\n  static bool warned = false;\n  if (dfile != dnum && !warned && comm->me == 0) {\n    warned = true;\n    error->warning(FLERR, \"Restart file has {} history values per contact, pair style {} has {}: \"\n                   \"the first {} are read{}\", dfile, force->pair_style, dnum, dread,\n                   (dfile < dnum) ? \", the others start at zero\" : \" (valid if the sub-models are those of the file, less some at the end)\");\n  }\n  for (int n = 0; n < npartner[nlocal]; n++) {\n    partner[nlocal][n] = static_cast<tagint>(ubuf(extra[nlocal][m++]).i);\n    memcpy(&valuepartner[nlocal][dnum * n], &extra[nlocal][m], dread * sizeof(double));\n    for (int k = dread; k < dnum; k++) valuepartner[nlocal][dnum * n + k] = 0.0;\n    m += dfile;\n  }\n")
-sinter_patch("${_nh}" "sinter: values in the file" "${_old}" "${_new}"
-  "fix_neigh_history.cpp: unpack_restart() not recognised; a pair style with sub-models added after read_restart reads wrong contact histories")
+function(sinter_warn_failed name patch_file detail)
+  sinter_patch_title("${patch_file}" _title)
+  message(WARNING "cmake/patches/${name} does not apply to the staged LAMMPS "
+    "(${LAMMPS_STAGE_DIR}); the build goes on without this fix: ${_title}\n${detail}")
+endfunction()
 
-# pair granular keeps its fix neigh/history when pair_coeff is re-issued between runs,
-# with the number of history values it was created with: a pair_coeff whose
-# sub-models keep more values per contact (a rolling model added) then wrote past the
-# end of each contact's values. Such a change is an ERROR; write_restart and
-# read_restart make it (the patch above sets the added values to zero).
-sinter_patch("${LAMMPS_STAGE_DIR}/src/GRANULAR/pair_granular.cpp" "sinter: history size"
-  "    if (!fix_history) error->all(FLERR,\"Could not find pair fix neigh history ID\");\n"
-  "    if (!fix_history) error->all(FLERR,\"Could not find pair fix neigh history ID\");\n    if (fix_history->get_dnum() != size_history)    // sinter: history size\n      error->all(FLERR, \"Pair granular: pair_coeff changed the contact history from {} to {} \"\n                 \"values per contact between runs; change the sub-models through write_restart \"\n                 \"and read_restart (added values start at zero)\", fix_history->get_dnum(), size_history);\n"
-  "pair_granular.cpp: init_style() not recognised; a pair_coeff that adds history values between runs overruns the contact history")
+# is the record the current patch set in the current mode?
+set(_sinter_current TRUE)
+set(_recorded_mode "")
+if(EXISTS "${_sinter_record}/mode")
+  file(READ "${_sinter_record}/mode" _recorded_mode)
+endif()
+if(NOT _recorded_mode STREQUAL _sinter_mode)
+  set(_sinter_current FALSE)
+endif()
+file(GLOB _recorded RELATIVE "${_sinter_record}" "${_sinter_record}/*.patch" "${_sinter_record}/*.patch.failed")
+list(SORT _recorded)
+set(_wanted_names "")
+if(SINTER_PATCH_LAMMPS)
+  foreach(_p ${_sinter_patches})
+    get_filename_component(_name "${_p}" NAME)
+    if(EXISTS "${_sinter_record}/${_name}")
+      set(_copy "${_sinter_record}/${_name}")
+      list(APPEND _wanted_names "${_name}")
+    else()
+      set(_copy "${_sinter_record}/${_name}.failed")
+      list(APPEND _wanted_names "${_name}.failed")
+    endif()
+    if(NOT EXISTS "${_copy}")
+      set(_sinter_current FALSE)
+    else()
+      sinter_diff_hash("${_p}" _h1)
+      sinter_diff_hash("${_copy}" _h2)
+      if(NOT _h1 STREQUAL _h2)
+        set(_sinter_current FALSE)
+      endif()
+    endif()
+  endforeach()
+endif()
+list(SORT _wanted_names)
+if(NOT _recorded STREQUAL _wanted_names)
+  set(_sinter_current FALSE)
+endif()
+
+if(_sinter_current)
+  # nothing to do; a patch that did not apply is named again
+  foreach(_name ${_recorded})
+    if(_name MATCHES "^(.*)\\.failed$")
+      sinter_warn_failed("${CMAKE_MATCH_1}" "${_sinter_patch_dir}/${CMAKE_MATCH_1}"
+        "(found at an earlier configure)")
+    endif()
+  endforeach()
+  return()
+endif()
+
+# a stage without a record may hold changes that this file did not make: its
+# copies of the files the patches touch are taken afresh from the LAMMPS tree
+if(NOT EXISTS "${_sinter_record}" AND LAMMPS_SOURCE_DIR)
+  foreach(_p ${_sinter_patches})
+    sinter_patch_files("${_p}" _files)
+    foreach(_f ${_files})
+      if(EXISTS "${LAMMPS_SOURCE_DIR}/${_f}")
+        configure_file("${LAMMPS_SOURCE_DIR}/${_f}" "${LAMMPS_STAGE_DIR}/${_f}" COPYONLY)
+      endif()
+    endforeach()
+  endforeach()
+endif()
+
+# reverse what the stage holds, last patch first
+set(_applied "")
+foreach(_name ${_recorded})
+  if(NOT _name MATCHES "\\.failed$")
+    list(APPEND _applied "${_name}")
+  endif()
+endforeach()
+list(REVERSE _applied)
+foreach(_name ${_applied})
+  sinter_run_patch("${_sinter_record}/${_name}" _ok _out REVERSE DRY_RUN)
+  if(_ok)
+    sinter_run_patch("${_sinter_record}/${_name}" _ok _out REVERSE)
+  endif()
+  if(NOT _ok)
+    message(FATAL_ERROR "patch-lammps.cmake: the staged LAMMPS in ${LAMMPS_STAGE_DIR} does "
+      "not hold ${_name} as recorded, so it cannot be taken back; delete ${LAMMPS_STAGE_DIR} "
+      "and configure again\n${_out}")
+  endif()
+  file(REMOVE "${_sinter_record}/${_name}")
+endforeach()
+file(REMOVE_RECURSE "${_sinter_record}")
+file(MAKE_DIRECTORY "${_sinter_record}")
+
+# apply the current patches, first first
+if(SINTER_PATCH_LAMMPS)
+  foreach(_p ${_sinter_patches})
+    get_filename_component(_name "${_p}" NAME)
+    sinter_run_patch("${_p}" _ok _out DRY_RUN)
+    if(_ok)
+      sinter_run_patch("${_p}" _ok _out)
+      if(NOT _ok)
+        message(FATAL_ERROR "patch-lammps.cmake: cmake/patches/${_name} passed its dry run "
+          "but did not apply to ${LAMMPS_STAGE_DIR}; delete that folder and configure again\n${_out}")
+      endif()
+      file(COPY "${_p}" DESTINATION "${_sinter_record}")
+      message(STATUS "LAMMPS stage: applied cmake/patches/${_name}")
+    else()
+      configure_file("${_p}" "${_sinter_record}/${_name}.failed" COPYONLY)
+      sinter_warn_failed("${_name}" "${_p}" "${_out}")
+    endif()
+  endforeach()
+else()
+  message(STATUS "LAMMPS stage: SINTER_PATCH_LAMMPS=OFF, LAMMPS's files as released "
+    "(cmake/patches not applied)")
+endif()
+file(WRITE "${_sinter_record}/mode" "${_sinter_mode}")

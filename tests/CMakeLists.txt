@@ -124,6 +124,20 @@ set_tests_properties(progress_size PROPERTIES PROCESSORS 2)
 # every figure the READMEs and doc pages state from a reference run, recomputed from that file
 add_test(NAME doc_figures COMMAND ${SINTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_figures.py ${PROJECT_SOURCE_DIR})
 
+# reproducers of the LAMMPS bugs fixed by cmake/patches (cmake/patches/README.md):
+# pass on the patched stage; with -DSINTER_PATCH_LAMMPS=OFF (LAMMPS as released)
+# they fail, which that build shows by running test_upstream (not a ctest test)
+add_executable(test_upstream test_upstream.cpp main_mpi.cpp)
+target_link_libraries(test_upstream PRIVATE lammps GTest::gtest)
+target_include_directories(test_upstream PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${LAMMPS_STAGE_DIR}/src/GRANULAR)
+target_compile_definitions(test_upstream PRIVATE LMP_BINARY="$<TARGET_FILE:lmp>")
+if(NOT SINTER_PATCH_LAMMPS)
+  target_compile_definitions(test_upstream PRIVATE SINTER_PRISTINE_LAMMPS)
+endif()
+add_dependencies(test_upstream lmp)
+add_test(NAME upstream COMMAND test_upstream WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
 # the verification cases in LAMMPS's unittest/granular format, run by its DEM driver (tests/granular/README.md)
 add_subdirectory(granular)
 # the first input of doc/Howto_sinter.rst, run as printed: the free pair's closed form,
