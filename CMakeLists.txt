@@ -59,10 +59,25 @@ include(cmake/patch-lammps.cmake)    # applies cmake/patches/*.patch; touches fi
 # alone; a new file in src/ is picked up by the glob on the next build.
 file(GLOB SINTER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*.h)
+set(_staged_names "")
 foreach(_f ${SINTER_SOURCES})
   get_filename_component(_name ${_f} NAME)
   configure_file(${_f} ${LAMMPS_STAGE_DIR}/src/GRANULAR/${_name} COPYONLY)
+  list(APPEND _staged_names ${_name})
 endforeach()
+# a file removed from src/ leaves the stage too (the manifest lists what was staged)
+set(_manifest "${LAMMPS_STAGE_DIR}/.sinter-sources")
+if(EXISTS "${_manifest}")
+  file(STRINGS "${_manifest}" _previous)
+  foreach(_name ${_previous})
+    if(NOT _name IN_LIST _staged_names)
+      message(STATUS "Removing ${_name} from the staged GRANULAR package (no longer in src/)")
+      file(REMOVE "${LAMMPS_STAGE_DIR}/src/GRANULAR/${_name}")
+    endif()
+  endforeach()
+endif()
+string(REPLACE ";" "\n" _manifest_text "${_staged_names}")
+file(WRITE "${_manifest}" "${_manifest_text}\n")
 
 # fix controller (LAMMPS's EXTRA-FIX package) drives the load-controlled indentation
 # (examples/indentation): the one file of that package this project uses is compiled

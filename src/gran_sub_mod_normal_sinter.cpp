@@ -177,18 +177,6 @@ void GranSubModNormalSinter::require(bool ok, const char *coeff, double value,
 }
 
 /* ----------------------------------------------------------------------
-   GranularModel computes the heat flow dq of a contact only for a heat
-   sub-model other than "none", but pair granular and fix wall/gran add dq to
-   the atoms' heatflow whenever a heat sub-model is given, "heat none" too
-   (LAMMPS 4 Feb 2025 and 4 Jul 2026): dq must start at zero
-------------------------------------------------------------------------- */
-
-void GranSubModNormalSinter::init()
-{
-  gm->dq = 0.0;
-}
-
-/* ----------------------------------------------------------------------
    geometric means as for LAMMPS's other models; psi and n are exponents of
    the laws and must agree; no sintering if either side has none
 ------------------------------------------------------------------------- */

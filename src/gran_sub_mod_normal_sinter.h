@@ -40,7 +40,6 @@ namespace Granular_NS {
     GranSubModNormalSinter(class GranularModel *, class LAMMPS *);
     void coeffs_to_local() override;
     void mix_coeffs(double *, double *) override;
-    void init() override;
     double calculate_forces() override;
     // the neck radius x at the current overlap: what the sub-models that scale with
     // the contact radius (mindlin, marshall, viscoelastic damping, heat) see
