@@ -336,7 +336,7 @@ TEST(GlassLaw, RollingNeckBendsWithTheNeckCubed)
 
 // the cooled state after read_restart: the file holds sinter + linear_history (5 values
 // per contact); sinter/glass + mindlin + rolling neck (8) reads them, with the rolling
-// slots at zero (cmake/patch-lammps.cmake), and converts the neck. The other way round
+// slots at zero (cmake/patches/04-neigh-history-restart-other-history-size.patch), and converts the neck. The other way round
 // (8 values in the file, 5 in the pair style) each contact reads its own first five.
 TEST(GlassLaw, RestartWithAnAddedRollingModel)
 {

@@ -342,7 +342,7 @@ RunOutput run_lmp(const std::string &name, const std::vector<std::string> &lines
 // - the setup of the second run recomputes the forces from the stored history,
 //   so the step's force must be the force of the delta_p it stores;
 // - the write_restart command between runs must not scramble the history of
-//   contacts with ghost atoms (cmake/patch-lammps.cmake).
+//   contacts with ghost atoms (cmake/patches/03-neigh-history-write-restart-between-runs.patch).
 // The packing is relaxed under a viscous drag first. Without velocity damping in
 // the contact laws (damped = false) all three agree to 1e-8. With it, the setup of
 // a run recomputes velocity-dependent forces at the full-step velocities instead
