@@ -67,7 +67,7 @@ void ComputeNeckRadius::init()
 {
   pair = dynamic_cast<PairGranular *>(force->pair_match("^granular", 0));
   if (!pair) error->all(FLERR, "Compute neck/radius requires pair_style granular");
-  // the pair's history fix (its ID carries an instance number in newer LAMMPS)
+  // the pair's history fix, found by its pair (its ID may carry an instance number)
   fix_history = nullptr;
   for (auto *ifix : modify->get_fix_by_style("^NEIGH_HISTORY")) {
     auto *fh = dynamic_cast<FixNeighHistory *>(ifix);

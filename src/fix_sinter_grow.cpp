@@ -224,9 +224,14 @@ void FixSinterGrow::record_build()
 
 /* ----------------------------------------------------------------------
    before the neighbour decision: force a rebuild this step when a contact
-   could have been missed, i.e. when displacement plus growth since the last
-   build exceeds half the skin for some atom (LAMMPS's own check counts the
-   displacement only)
+   could have been missed. Pair granular's lists are size lists: a pair is
+   listed when its distance is below the sum of the radii at the build plus
+   the skin, so two atoms that moved d_i, d_j and grew g_i, g_j since the
+   build touch outside the list only if d_i + g_i + d_j + g_j > skin: a
+   rebuild when d + g exceeds half the skin for some atom (LAMMPS's own check
+   counts the displacement only). The ghost cutoff and the bins are those of
+   the radii at the start of the run, hence the limit on the growth in a run
+   (pre_force()).
 ------------------------------------------------------------------------- */
 
 void FixSinterGrow::post_integrate()
@@ -314,7 +319,7 @@ void FixSinterGrow::pre_force(int)
                      "Fix sinter/grow: the radius of atom {} did not converge in {} iterations "
                      "(last iterate {:.17g}); further such radii are counted, not reported{}",
                      atom->tag[i], SinterRoot::MAX_ITERATIONS, root.x,
-                     (comm->me == 0) ? "" : fmt::format(" (on MPI rank {})", comm->me));
+                     Granular_NS::GranSubModNormalSinter::rank_suffix(comm->me));
     radius[i] = root.x;
     // pair granular sets the neighbour cutoff (bins, stencils, ghosts) from the radii
     // at the start of a run: a contact of two grown spheres lies within it while

@@ -302,7 +302,7 @@ void GranSubModNormalSinter::root_failed(const char *what, double x) const
     error->warning(FLERR,
                    "{} normal model: root of the {} not converged in {} iterations (last "
                    "iterate {:.17g}{}); further such roots are counted, not reported",
-                   name, what, SinterRoot::MAX_ITERATIONS, x, rank_suffix());
+                   name, what, SinterRoot::MAX_ITERATIONS, x, rank_suffix(comm->me));
 }
 
 /* ----------------------------------------------------------------------
@@ -376,6 +376,7 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
   const PairView c = pair_view();
   const double inv_rp = 1.0 / c.rp;
   double *history = &gm->history[history_index];
+  if (history[1] < 0.0) cooled_history();
   double delta_p = c.scale * history[0];
   // f_a ~ R_eff (JKR pull-off) and tau_s ~ r_p (Frenkel: tau_s = 2 eta r / (3 gamma))
   const double size = size_factor(c.rp);
@@ -477,7 +478,7 @@ void GranSubModNormalSinter::check_timestep(double k)
   error->warning(FLERR,
                  "Timestep {:.6g} too large for {} normal model: collision time at stiffness "
                  "{:.6g} is {:.6g} (m_eff = {:.6g}), resolved by fewer than {} steps{}",
-                 gm->dt, name, k, tc, gm->meff, STEPS_PER_COLLISION, rank_suffix());
+                 gm->dt, name, k, tc, gm->meff, STEPS_PER_COLLISION, rank_suffix(comm->me));
 }
 
 /* ----------------------------------------------------------------------
@@ -493,7 +494,21 @@ void GranSubModNormalSinter::check_growth()
     error->warning(FLERR,
                    "{} normal model: growth = 1 (Pokluda's rate for growing radii) without a fix "
                    "sinter/grow: the radii stay fixed{}",
-                   name, rank_suffix());
+                   name, rank_suffix(comm->me));
+}
+
+/* ----------------------------------------------------------------------
+   a contact whose history is sinter/glass's ([delta_0, BONDED or OPEN]): the
+   sintering law has no plastic overlap for it
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::cooled_history() const
+{
+  error->one(FLERR,
+             "Normal model {}: a contact holds the history of a cooled neck (sinter/glass); a "
+             "cooled packing cannot be sintered again from it: continue from a restart file "
+             "written before sinter/glass was issued",
+             name);
 }
 
 /* ----------------------------------------------------------------------
@@ -501,9 +516,9 @@ void GranSubModNormalSinter::check_growth()
    rank than 0 says so, as it reaches that rank's screen and log only
 ------------------------------------------------------------------------- */
 
-std::string GranSubModNormalSinter::rank_suffix() const
+std::string GranSubModNormalSinter::rank_suffix(int me)
 {
-  return (comm->me == 0) ? std::string() : fmt::format(" (on MPI rank {})", comm->me);
+  return (me == 0) ? std::string() : fmt::format(" (on MPI rank {})", me);
 }
 
 /* ----------------------------------------------------------------------

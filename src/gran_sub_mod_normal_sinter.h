@@ -103,6 +103,7 @@ namespace Granular_NS {
     double loading_plastic_overlap(double delta, double dpc) const;
     double cohesive_plastic_overlap(double delta, double dpc, double delta_p) const;
     void root_failed(const char *what, double x) const;
+    void cooled_history() const;
 
     // the contact in gm as two spheres: for a wall, the sphere and its mirror image
     struct PairView {
@@ -117,7 +118,10 @@ namespace Granular_NS {
     void check_timestep(double k);
     static constexpr double STEPS_PER_COLLISION = 10.0;
     void check_growth();
-    std::string rank_suffix() const;
+
+   public:
+    // " (on MPI rank N)" for a warning met on another rank than 0
+    static std::string rank_suffix(int me);
   };
 
 }    // namespace Granular_NS

@@ -95,12 +95,11 @@ void GranSubModNormalSinterGlass::coeffs_to_local()
 void GranSubModNormalSinterGlass::mix_coeffs(double *icoeffs, double *jcoeffs)
 {
   for (int i = 0; i < num_coeffs; i++) coeffs[i] = mix_geom(icoeffs[i], jcoeffs[i]);
-  if (icoeffs[0] != jcoeffs[0] || icoeffs[2] != jcoeffs[2]) {
-    const double nu = 0.5 * (icoeffs[2] + jcoeffs[2]);
+  const double nu = 0.5 * (icoeffs[2] + jcoeffs[2]);    // exact, sign included, for equal nu
+  coeffs[2] = nu;
+  if (icoeffs[0] != jcoeffs[0] || icoeffs[2] != jcoeffs[2])
     coeffs[0] =
         2.0 * (1.0 - nu * nu) * mix_stiffnessE(icoeffs[0], jcoeffs[0], icoeffs[2], jcoeffs[2]);
-    coeffs[2] = nu;
-  }
   coeffs_to_local();
 }
 
@@ -126,7 +125,10 @@ double GranSubModNormalSinterGlass::frozen_rest_overlap(const double *history) c
   }
   const double glo = g(lo), ghi = g(hi);
   if (glo <= 0.0) return lo;
-  if (ghi > 0.0) return hi;
+  if (ghi > 0.0) {
+    root_failed("rest overlap of the frozen neck (no bracket up to 1000 delta)", hi);
+    return hi;
+  }
   const auto d0 = SinterRoot::falsi(
       [&](double x) {
         return g(x);
@@ -217,8 +219,8 @@ double GranSubModNormalSinterGlass::elastic_force(double delta, double d0, doubl
 /* ----------------------------------------------------------------------
    the force of the state evaluated by calculate_contact_radius(); the
    history is written on real steps only. A neck frozen on this step starts
-   the tangential displacement of its sintered state again from zero (kept
-   for another stiffness).
+   the tangential displacement again from zero: the displacement of the
+   sintered state belongs to the sintered contact's tangential stiffness.
 ------------------------------------------------------------------------- */
 
 double GranSubModNormalSinterGlass::calculate_forces()

@@ -38,7 +38,7 @@
 using namespace LAMMPS_NS;
 using namespace Granular_NS;
 
-static constexpr double NULL_COEFF = -1.0;    // what GranularModel stores for "NULL"
+static constexpr double NULL_COEFF = GranSubModNormalSinter::NULL_COEFF;
 
 /* ---------------------------------------------------------------------- */
 
@@ -124,6 +124,8 @@ void GranSubModRollingNeck::calculate_forces()
   } else {
     Fhold = gm->normal_model->get_fncrit();
   }
+  // sds limits |f_r| to mu F_ncrit; F_ncrit = 0 only where Fhold = 0 (no compression and
+  // no bond; sinter/glass without friction counts its bond in F_ncrit)
   const double fncrit = gm->normal_model->get_fncrit();
   mu = (fncrit > 0.0) ? a * Fhold / (4.0 * reff * fncrit) : 0.0;
   GranSubModRollingSDS::calculate_forces();

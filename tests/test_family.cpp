@@ -56,6 +56,9 @@ std::vector<Case> family()
   c.push_back({"sinter " + SINTER + REST + ROLL, "sinter/glass " + GLASS + GLASS_REST});
   c.push_back({"sinter/size " + SINTER + " 2.0" + REST + ROLL,
                "sinter/glass/size " + GLASS + " 2.0" + GLASS_REST});
+  // a negative Poisson ratio (mindlin NULL's G* depends on its sign)
+  c.push_back(
+      {"sinter " + SINTER + REST + ROLL, "sinter/glass 3000 0.5 -0.3 40 100 1" + GLASS_REST});
   return c;
 }
 
@@ -186,6 +189,53 @@ TEST(Family, MixedMaterialsFollowTheMixingRules)
     EXPECT_EQ(mixed.x[i], given.x[i]);
     EXPECT_EQ(mixed.omega[i], given.omega[i]);
   }
+}
+
+// NULL on one side: tau_s (no sintering) and tau_a (no adhesion-driven law) mix to NULL,
+// rolling neck's E* to NULL (from the mixed normal model): as an explicit pair_coeff 1 2
+// with NULL
+TEST(Family, NullOnOneSideMixesToNull)
+{
+  struct Mix {
+    std::string law1, law2, law12;
+  };
+  const std::string glass = "sinter/glass " + GLASS +
+      " damping viscoelastic tangential "
+      "mindlin NULL 0.5 0.5 rolling neck ";
+  for (const Mix &m : {Mix{"sinter " + SINTER + REST, "sinter 100 5 1000 50 0.3 1 1 NULL 1" + REST,
+                           "sinter 100 5 1000 50 0.3 1 1 NULL 1" + REST},
+                       Mix{"sinter/combined " + SINTER + " 30 3 0" + REST,
+                           "sinter/combined " + SINTER + " NULL NULL 0" + REST,
+                           "sinter/combined " + SINTER + " NULL NULL 0" + REST},
+                       Mix{glass + "NULL 0.3", glass + "800 0.3", glass + "NULL 0.3"}}) {
+    const Case c{m.law1, ""};
+    const State mixed = two_types(c, true, m.law2);
+    const State given = two_types(c, true, m.law2, m.law12);
+    for (size_t i = 0; i < mixed.x.size(); i++) {
+      EXPECT_EQ(mixed.x[i], given.x[i]) << m.law2;
+      EXPECT_EQ(mixed.omega[i], given.omega[i]) << m.law2;
+    }
+  }
+}
+
+// a cooled packing issued sinter again: its contacts hold sinter/glass's history, which
+// the sintering law cannot read: an ERROR
+TEST(Family, SinterAfterGlassIsAnError)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
+  cmds(
+      lmp,
+      {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0", "set type 1 diameter 2.0",
+       "set type 1 density 1.0", "pair_style granular",
+       "pair_coeff * * sinter " + SINTER + " damping velocity tangential linear_nohistory 0 0",
+       "neighbor 1.0 bin", "fix 1 all nve/sphere", "timestep 1e-3", "run 10 post no",
+       "pair_coeff * * sinter/glass " + GLASS + " damping velocity tangential linear_nohistory 0 0",
+       "run 10 post no",
+       "pair_coeff * * sinter " + SINTER + " damping velocity tangential linear_nohistory 0 0"});
+  const std::string err = error_of(lmp, "run 10 post no");
+  EXPECT_NE(err.find("holds the history of a cooled neck"), std::string::npos) << err;
+  delete lmp;
 }
 
 // the grammar: sinter/size/combined with tau_a NULL is sinter/size; at r_p = r_ref it is
@@ -329,7 +379,7 @@ TEST(Family, GlassFreezesTheNeckOnTheFirstRealStep)
   cmd(lmp, "run 0 post no");                // setup at 0.1: no history written
   const double f_glass = force_at(0.08);    // the first real step freezes the neck at 0.08
   report("sinter -> sinter/glass at the first real step: force change", f_glass / f_sinter - 1);
-  EXPECT_NEAR(f_glass / f_sinter, 1.0, 1e-9);
+  EXPECT_NEAR(f_glass / f_sinter, 1.0, 1e-12);
   delete lmp;
 }
 
