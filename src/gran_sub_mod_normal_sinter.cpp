@@ -103,7 +103,7 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
 void GranSubModNormalSinter::coeffs_to_local()
 {
   k1 = coeffs[0];
-  damp = coeffs[1];
+  read_damping(1);
   kcrit = coeffs[2];
   kc = coeffs[3];
   phi = coeffs[4];
@@ -113,7 +113,6 @@ void GranSubModNormalSinter::coeffs_to_local()
   n = coeffs[8];
 
   require(k1 > 0.0, "k1", k1, "> 0");
-  require(damp >= 0.0, "eta_n0", damp, ">= 0");
   require(kcrit >= k1, "kcrit", kcrit, fmt::format(">= k1 = {}", k1));
   require(kc >= 0.0, "kc", kc, ">= 0");
   require(phi > 0.0 && phi < 1.0, "phi", phi, "in (0,1)");
@@ -163,6 +162,17 @@ void GranSubModNormalSinter::read_reference_size(int index)
   const double r_ref = coeffs[index];
   require(r_ref > 0.0, "r_ref", r_ref, "> 0");
   inv_rp_ref = 1.0 / r_ref;
+}
+
+/* ----------------------------------------------------------------------
+   coefficient INDEX: eta_n0, the damping coefficient handed to the damping
+   sub-model (LAMMPS's convention: a normal model's second coefficient)
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::read_damping(int index)
+{
+  damp = coeffs[index];
+  require(damp >= 0.0, "eta_n0", damp, ">= 0");
 }
 
 /* ----------------------------------------------------------------------

@@ -62,6 +62,7 @@ namespace Granular_NS {
     double inv_rp_ref;
     double fa_contact;    // f_a of the last contact computed
     void read_reference_size(int index);
+    void read_damping(int index);
     void require(bool ok, const char *coeff, double value, const std::string &range) const;
     double size_factor(double rp) const { return (inv_rp_ref > 0.0) ? rp * inv_rp_ref : 1.0; }
     int psi_case;                   // which closed form the plastic branches use

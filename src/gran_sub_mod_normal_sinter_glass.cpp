@@ -67,14 +67,13 @@ GranSubModNormalSinterGlass::GranSubModNormalSinterGlass(GranularModel *gm, LAMM
 void GranSubModNormalSinterGlass::coeffs_to_local()
 {
   Emod = coeffs[0];
-  damp = coeffs[1];
+  read_damping(1);
   poiss = coeffs[2];
   sigma_b = coeffs[3];
   p_y = coeffs[4];
   fa_sinter = coeffs[5];
 
   require(Emod > 0.0, "E", Emod, "> 0");
-  require(damp >= 0.0, "eta_n0", damp, ">= 0");
   require(poiss > -1.0 && poiss <= 0.5, "nu", poiss, "in (-1, 0.5]");
   require(sigma_b >= 0.0, "sigma_b", sigma_b, ">= 0");
   require(p_y > 0.0, "p_y", p_y, "> 0");
