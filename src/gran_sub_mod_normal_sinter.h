@@ -52,6 +52,9 @@ namespace Granular_NS {
 
     static constexpr double NULL_COEFF = -1.0;    // what GranularModel stores for "NULL"
     static void cite(class LAMMPS *);             // the paper, for every style of the package
+    // the force that holds the contact evaluated last against opening at its edge (the
+    // moment limit of rolling neck): F_ncrit; a bonded sinter/glass neck adds its bond
+    virtual double holding_force() const { return Fncrit; }
 
    protected:
     double k1, kcrit, kc, phi, psi, fa, tau_s, n;       // coefficients

@@ -244,6 +244,13 @@ double GranSubModNormalSinterGlass::calculate_forces()
   return Fel;
 }
 
+/* ---------------------------------------------------------------------- */
+
+double GranSubModNormalSinterGlass::holding_force() const
+{
+  return ((Fel > 0.0) ? Fel : 0.0) + sigma_b * MY_PI * a_bond * a_bond;
+}
+
 /* ----------------------------------------------------------------------
    friction limit: the compressive force, and for a bonded neck its shear
    strength (von Mises, sigma_b / sqrt(3) over pi a_0^2) as mu F_n0; without

@@ -47,11 +47,9 @@ namespace Granular_NS {
     double calculate_forces() override;
     void set_fncrit() override;
 
-    // of the contact evaluated last: the neck radius if bonded (else 0), the
-    // compressive part of the force; and the bond strength (rolling neck uses them)
-    double bond_radius() const { return a_bond; }
-    double compressive_force() const { return (Fel > 0.0) ? Fel : 0.0; }
-    double bond_strength() const { return sigma_b; }
+    // the compressive part of the force, plus the tensile strength sigma_b pi a_0^2 of a
+    // bonded neck
+    double holding_force() const override;
 
     static constexpr double BONDED = -1.0;
     static constexpr double OPEN = -2.0;

@@ -28,9 +28,8 @@
 #include "error.h"
 #include "gran_sub_mod_damping.h"
 #include "gran_sub_mod_normal.h"
-#include "gran_sub_mod_normal_sinter_glass.h"
+#include "gran_sub_mod_normal_sinter.h"
 #include "granular_model.h"
-#include "math_const.h"
 #include "math_extra.h"
 
 #include <cmath>
@@ -49,7 +48,7 @@ GranSubModRollingNeck::GranSubModRollingNeck(GranularModel *gm, LAMMPS *lmp) :
   num_coeffs = 2;
   contact_radius_flag = 1;
   Estar = xr = 0.0;
-  glass = nullptr;
+  sinter = nullptr;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -92,7 +91,8 @@ void GranSubModRollingNeck::mix_coeffs(double *icoeffs, double *jcoeffs)
 
 void GranSubModRollingNeck::init()
 {
-  glass = dynamic_cast<GranSubModNormalSinterGlass *>(gm->normal_model);
+  // the sinter family's holding force, or F_ncrit of any other normal model
+  sinter = dynamic_cast<GranSubModNormalSinter *>(gm->normal_model);
 }
 
 /* ----------------------------------------------------------------------
@@ -117,13 +117,7 @@ void GranSubModRollingNeck::calculate_forces()
   // the limit of |f_r| = M / R_eff: the contact opens at its edge, where the bending
   // stress 4 M / (pi a^3) exceeds the mean pressure F / (pi a^2) plus, for a bonded
   // neck of sinter/glass, its strength sigma_b: M = a (F + sigma_b pi a_0^2) / 4
-  double Fhold;
-  if (glass) {
-    const double ab = glass->bond_radius();
-    Fhold = glass->compressive_force() + glass->bond_strength() * MathConst::MY_PI * ab * ab;
-  } else {
-    Fhold = gm->normal_model->get_fncrit();
-  }
+  const double Fhold = sinter ? sinter->holding_force() : gm->normal_model->get_fncrit();
   // sds limits |f_r| to mu F_ncrit; F_ncrit = 0 only where Fhold = 0 (no compression and
   // no bond; sinter/glass without friction counts its bond in F_ncrit)
   const double fncrit = gm->normal_model->get_fncrit();

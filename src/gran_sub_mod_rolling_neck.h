@@ -25,7 +25,7 @@ GranSubModStyle(neck,GranSubModRollingNeck,ROLLING);
 namespace LAMMPS_NS {
 namespace Granular_NS {
 
-  class GranSubModNormalSinterGlass;
+  class GranSubModNormalSinter;
 
   /* Bending resistance of a neck: the rocking stiffness of a circular contact of
      radius a between elastic bodies, M / theta = 4/3 E* a^3, as a rolling spring
@@ -50,7 +50,7 @@ namespace Granular_NS {
 
    protected:
     double Estar, xr;
-    GranSubModNormalSinterGlass *glass;    // the normal model, if sinter/glass
+    GranSubModNormalSinter *sinter;    // the normal model, if of the sinter family
   };
 
 }    // namespace Granular_NS
