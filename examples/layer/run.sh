@@ -106,7 +106,7 @@ echo "[layer] $name: $(( $(date +%s) - start )) s wall time"
 # this run; the reference runs (examples/layer/reference) of the two set-ups and of
 # the other laws where not run here
 # (ls fails when one pattern matches nothing: the matches alone, once each)
-csvs=$(ls layer_n*.csv layer_combined*.csv 2> /dev/null | sort -u)
+csvs=$( (ls layer_n*.csv layer_combined*.csv 2> /dev/null || true) | sort -u)
 [ -n "$csvs" ] || csvs="$name.csv"
 refs=()
 for r in layer_n1 layer_n1_substrate layer_n3 layer_combined layer_combined_growth; do
