@@ -93,6 +93,9 @@ set(BUILD_MPI ON CACHE BOOL "" FORCE)
 set(BUILD_OMP OFF CACHE BOOL "")
 set(PKG_GRANULAR ON CACHE BOOL "" FORCE)
 set(PKG_KSPACE ON CACHE BOOL "" FORCE)
+# compute voronoi/atom: the cells of fix sinter/grow's volume rule, on Debian's voro++
+set(PKG_VORONOI ON CACHE BOOL "" FORCE)
+set(DOWNLOAD_VORO OFF CACHE BOOL "" FORCE)
 set(FFT FFTW3 CACHE STRING "FFT library for KSPACE package" FORCE)
 set(DOWNLOAD_POTENTIALS OFF CACHE BOOL "" FORCE)
 set(ENABLE_TESTING OFF CACHE BOOL "" FORCE)    # LAMMPS's own unit tests

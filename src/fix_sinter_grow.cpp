@@ -61,7 +61,8 @@ static constexpr int MAX_CONTACTS = 64;
 
 FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr), nmax(0),
-    nforced(0), natoms0(0), nroot_failed(0)
+    nforced(0), natoms0(0), nroot_failed(0), volume_every(0), full_fraction(1.0), fraction(nullptr),
+    comm_fraction(0), fraction_max(0.0), full_share(0.0)
 {
   Granular_NS::GranSubModNormalSinter::cite(lmp);
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -74,12 +75,29 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sinter/grow wall", error);
       wall_ids.emplace_back(arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "volume") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sinter/grow volume", error);
+      volume_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (volume_every <= 0)
+        error->all(FLERR, "Fix sinter/grow volume {}: the steps between checks must be > 0",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "full") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sinter/grow full", error);
+      full_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(full_fraction > 0.0 && full_fraction <= 1.0))
+        error->all(FLERR, "Fix sinter/grow full {}: the solid fraction of a full particle must be in (0,1]",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
-      error->all(FLERR, "Unknown fix sinter/grow keyword {}: expected wall", arg[iarg]);
+      error->all(FLERR, "Unknown fix sinter/grow keyword {}: expected wall, volume or full",
+                 arg[iarg]);
   }
+  if (full_fraction != 1.0 && !volume_every)
+    error->all(FLERR, "Fix sinter/grow: keyword full needs the volume keyword (the volume rule)");
 
   scalar_flag = vector_flag = 1;
-  size_vector = 3;
+  size_vector = volume_every ? 5 : 3;
   extscalar = extvector = 0;
   global_freq = 1;
   force_reneighbor = 1;
@@ -108,6 +126,7 @@ void FixSinterGrow::post_constructor()
     for (int i = 0; i < atom->nlocal; i++)
       store->vstore[i] = (mask[i] & groupbit) ? radius[i] : 0.0;
   }
+  if (volume_every) add_volume_rule();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -115,6 +134,7 @@ void FixSinterGrow::post_constructor()
 FixSinterGrow::~FixSinterGrow()
 {
   if (modify->nfix) modify->delete_fix(id_store);
+  if (volume_every && modify->get_fix_by_id(id_fraction)) modify->delete_fix(id_fraction);
   memory->destroy(xbuild);
   memory->destroy(rbuild);
 }
@@ -168,6 +188,7 @@ void FixSinterGrow::init()
                  wid);
     walls.push_back(f);
   }
+  if (volume_every) init_volume_rule();
 
   // a half list with newton off has each pair of an owned atom and a ghost on both
   // ranks, so that every owned atom sees all its contacts without a reverse
@@ -208,6 +229,7 @@ void FixSinterGrow::setup_pre_force(int)
 {
   grow_local();
   record_build();
+  if (volume_every) check_volume();
 }
 
 /* ----------------------------------------------------------------------
@@ -332,6 +354,7 @@ void FixSinterGrow::pre_force(int)
                  atom->tag[i], radius[i], radius[i] / a0[i], neighbor->cutneighmax);
   }
   comm->forward_comm(this);
+  if (volume_every && update->ntimestep % volume_every == 0) check_volume();
 }
 
 /* ----------------------------------------------------------------------
@@ -382,20 +405,21 @@ void FixSinterGrow::find_contacts()
 
 int FixSinterGrow::pack_forward_comm(int n, int *list_send, double *buf, int, int *)
 {
-  const double *radius = atom->radius;
-  for (int i = 0; i < n; i++) buf[i] = radius[list_send[i]];
+  const double *value = comm_fraction ? fraction->vstore : atom->radius;
+  for (int i = 0; i < n; i++) buf[i] = value[list_send[i]];
   return n;
 }
 
 void FixSinterGrow::unpack_forward_comm(int n, int first, double *buf)
 {
-  double *radius = atom->radius;
-  for (int i = 0; i < n; i++) radius[first + i] = buf[i];
+  double *value = comm_fraction ? fraction->vstore : atom->radius;
+  for (int i = 0; i < n; i++) value[first + i] = buf[i];
 }
 
 /* ----------------------------------------------------------------------
    scalar: mean a / a0 of the group; vector: [1] mean a / a0, [2] max a / a0,
-   [3] neighbour rebuilds forced by growth
+   [3] neighbour rebuilds forced by growth; with the volume rule, of its last
+   check: [4] largest V0 / V_cell, [5] share of the group's atoms at >= 1
 ------------------------------------------------------------------------- */
 
 double FixSinterGrow::compute_scalar()
@@ -406,6 +430,8 @@ double FixSinterGrow::compute_scalar()
 double FixSinterGrow::compute_vector(int n)
 {
   if (n == 2) return (double) nforced;
+  if (n == 3) return fraction_max;
+  if (n == 4) return full_share;
   const double *radius = atom->radius;
   const double *a0 = store->vstore;
   const int *mask = atom->mask;

@@ -58,6 +58,12 @@ class FixSinterGrow : public Fix {
   static SinterRoot::Root conserved_radius(double a0, double a, int ncontacts, const double *d,
                                            const double *rj);
 
+  // the volume rule (keyword volume N, fix_sinter_grow_volume.cpp): of each atom, owned
+  // and ghost, V0 / V_cell in the radical Voronoi tessellation of the last check (every
+  // N steps) over that of a full atom (keyword full), -1 outside the group; nullptr
+  // without the rule. A sinter contact stops sintering once one of its atoms reaches 1.
+  const double *local_solid_fraction() const;
+
  private:
   std::string id_store;
   class FixStoreAtom *store;            // a0 of each atom (migrates, restart)
@@ -74,6 +80,18 @@ class FixSinterGrow : public Fix {
   void grow_local();
   void record_build();
   void find_contacts();
+
+  int volume_every;                   // steps between the volume rule's checks (0: no rule)
+  double full_fraction;               // V0 / V_cell of a full atom (keyword full, default 1)
+  std::string id_fraction;
+  class FixStoreAtom *fraction;       // V0 / V_cell per atom (ghosts too)
+  std::vector<double> cell_volume;    // of the owned atoms, at the last check
+  int comm_fraction;                  // forward comm of the fractions, not of the radii
+  double fraction_max, full_share;    // largest V0 / V_cell, share of atoms with >= 1
+  void add_volume_rule();
+  void init_volume_rule();
+  void compute_cells();
+  void check_volume();
 };
 
 }    // namespace LAMMPS_NS

@@ -81,6 +81,8 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   nsvector = 3;
   dt_warned = 0.0;
   growth_checked = -1;
+  volume_fraction = nullptr;
+  volume_step = -1;
   nroot_failed = 0;
   Fep = 0.0;
   inv_rp_ref = 0.0;
@@ -336,9 +338,14 @@ inline double GranSubModNormalSinter::elastoplastic_force(double delta, double r
       f = stiffness<PSI>(delta_p * inv_rp) * (delta - delta_p);
     }
   } else if (f < -kc * delta) {
-    // below the cohesive line -kc delta: the plastic overlap shrinks
-    delta_p = cohesive_plastic_overlap(delta, dpc, delta_p);
-    if (delta_p > dpc) delta_p = dpc;
+    // below the cohesive line -kc delta: the plastic overlap shrinks; beyond dpc
+    // (sintered past phi by the volume rule) on the line of k = kcrit
+    const double beyond = (delta_p > dpc) ? (kcrit + kc) / kcrit * delta : 0.0;
+    if (beyond > dpc)
+      delta_p = beyond;
+    else
+      delta_p = cohesive_plastic_overlap(delta, dpc, (delta_p < dpc) ? delta_p : dpc);
+    if (delta_p > dpc && beyond <= dpc) delta_p = dpc;
     f = stiffness<PSI>(delta_p * inv_rp) * (delta - delta_p);
   }
   return f;
@@ -348,13 +355,14 @@ inline double GranSubModNormalSinter::elastoplastic_force(double delta, double r
    paper eq. 4 in u = (delta_p / r_p)^e:  du/dt = (f_ep / f_a) / tau = f_ep rate,
    exact over a step of constant force, regular at delta_p = 0 for any e; the
    sintering law has e = n, the adhesion-driven law of the combined variants
-   e = n_a (inv_e = 1 / e, phi_e = phi^e: the fully sintered u)
+   e = n_a (inv_e = 1 / e); the fully sintered x = delta_p / r_p is cap
+   (cap_e = cap^e)
 ------------------------------------------------------------------------- */
 
 template <int NS>
 inline double GranSubModNormalSinter::sinter_step(double delta_p, double rp, double inv_rp,
                                                   double fep, double rate, double dt, double e,
-                                                  double inv_e, double phi_e) const
+                                                  double inv_e, double cap, double cap_e) const
 {
   const double x = delta_p * inv_rp;
   double u;
@@ -368,7 +376,7 @@ inline double GranSubModNormalSinter::sinter_step(double delta_p, double rp, dou
     u = pow(x, e);
   u += dt * fep * rate;
   if (u <= 0.0) return 0.0;
-  if (u >= phi_e) return phi * rp;
+  if (u >= cap_e) return cap * rp;
   if (NS == 1) return rp * u;
   if (NS == 2) return rp * sqrt(u);
   if (NS == 3) return rp * cbrt(u);
@@ -402,7 +410,20 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     // following run (or a restart) recomputes from the history, so that a run split
     // in two is one run. The branches are applied again to the sintered delta_p
     // (a projection: a second call at the same delta changes nothing).
-    if (tau_s > 0.0 || inv_fa_tau_a > 0.0) {
+    // the fully sintered limit: delta_p = phi r_p, or with fix sinter/grow's volume rule
+    // until an atom of the contact fills its Voronoi cell (cap: geometric bound r_p)
+    double cap = phi, cap_n = phin, cap_na = phin_a;
+    bool sinters = true;
+    if (volume_step != update->ntimestep) find_volume_rule();
+    if (volume_fraction) {
+      const double fi = volume_fraction[gm->i];
+      const double fj = c.wall ? -1.0 : volume_fraction[gm->j];
+      if (fi >= 0.0 || fj >= 0.0) {
+        cap = cap_n = cap_na = 1.0;
+        sinters = (fi < 1.0 && fj < 1.0);
+      }
+    }
+    if (sinters && (tau_s > 0.0 || inv_fa_tau_a > 0.0)) {
       // rates of the contact: 1 / (f_a tau) at its temperature and size
       const double shift = temperature_dependent ? inverse_shift() : 1.0;
       const double size2 = size * size;
@@ -414,7 +435,7 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
           check_growth();
           rate *= pokluda_factor(delta_p * inv_rp);
         }
-        delta_p = sinter_step<NS>(delta_p, c.rp, inv_rp, Fep, rate, gm->dt, n, invn, phin);
+        delta_p = sinter_step<NS>(delta_p, c.rp, inv_rp, Fep, rate, gm->dt, n, invn, cap, cap_n);
       }
       // the adhesion-driven law of the combined variants, the two laws split over the step
       // (n_a = 3, the paper's surface law, with the arithmetic of sinter's n = 3);
@@ -422,8 +443,8 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
       if (inv_fa_tau_a > 0.0) {
         const double rate_a = inv_fa_tau_a * shift / (size * adhesion_time_factor(size));
         delta_p = (n_a == 3.0)
-            ? sinter_step<3>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, phin_a)
-            : sinter_step<0>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, phin_a);
+            ? sinter_step<3>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, cap, cap_na)
+            : sinter_step<0>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, cap, cap_na);
       }
       Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p);
     }

@@ -117,7 +117,7 @@ namespace Granular_NS {
     // rate = 1/(f_a tau) and exponent e (NS: the compiled case of e, 0: any)
     template <int NS>
     double sinter_step(double delta_p, double rp, double inv_rp, double fep, double rate, double dt,
-                       double e, double inv_e, double phi_e) const;
+                       double e, double inv_e, double cap, double cap_e) const;
     // k(delta_p) of x = delta_p / r_p
     template <int PSI> double stiffness(double x) const;
     double loading_plastic_overlap(double delta, double dpc) const;
@@ -138,6 +138,12 @@ namespace Granular_NS {
     void check_timestep(double k);
     static constexpr double STEPS_PER_COLLISION = 10.0;
     void check_growth();
+    // fix sinter/grow's volume rule: its per-atom local solid fraction V0 / V_cell
+    // (owned and ghost atoms, -1 outside its group; nullptr: no rule), looked up once
+    // per step (find_volume_rule(), gran_sub_mod_normal_sinter_volume.cpp)
+    const double *volume_fraction;
+    bigint volume_step;
+    void find_volume_rule();
 
    public:
     // " (on MPI rank N)" for a warning met on another rank than 0

@@ -6,7 +6,7 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 # mpirun as root needs explicit permission; tests set it themselves
 set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
-foreach(_t contact_law sintering temperature glass size combined family lammps_integration parallel indenter neck_viscous neck_volume)
+foreach(_t contact_law sintering temperature glass size combined family lammps_integration parallel indenter neck_viscous neck_volume volume_rule)
   add_executable(test_${_t} test_${_t}.cpp main_mpi.cpp)
   target_link_libraries(test_${_t} PRIVATE lammps GTest::gtest)
   target_include_directories(test_${_t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,6 +23,7 @@ add_test(NAME glass COMMAND test_glass)
 add_test(NAME size COMMAND test_size)
 add_test(NAME combined COMMAND test_combined)
 add_test(NAME neck_volume COMMAND test_neck_volume)
+add_test(NAME volume_rule COMMAND test_volume_rule)
 add_test(NAME neck_viscous COMMAND test_neck_viscous WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the root finder is a header of the package alone
 target_include_directories(test_family PRIVATE ${PROJECT_SOURCE_DIR}/src)

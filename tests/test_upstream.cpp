@@ -14,7 +14,9 @@
 #include "lammps_fixture.h"
 
 #include "atom.h"
+#include "fix_wall_gran.h"
 #include "force.h"
+#include "modify.h"
 #include "granular_model.h"
 #include "pair.h"
 #include "pair_granular.h"
@@ -351,5 +353,32 @@ TEST(Upstream, HeatNoneAddsNoHeatFlow)
   const auto t = gather(lmp, "temperature", 1);
   ASSERT_EQ(t.size(), 3u);
   for (int i = 0; i < 3; i++) EXPECT_EQ(t[i], 300.0) << "atom " << i + 1;
+  delete lmp;
+}
+
+// ---------------------------------------------------------------------------
+// 07-fix-wall-gran-contact-index.patch
+//
+// Two spheres, only the first (atom ID 1) on the wall: after a step the wall fix's
+// model holds the index of that atom, the last one it evaluated in contact (not the
+// last atom looped over), as pair granular and fix wall/gran/region set it for theirs.
+
+TEST(Upstream, WallGranSetsTheContactAtom)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-5 5 -5 5 -5 5"));
+  cmds(lmp, {"create_atoms 1 single 2.5 0 -4.02", "create_atoms 1 single 0 0 3",
+             "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
+             "pair_coeff * * " + HERTZ});
+  {
+    PoisonNew poison(sizeof(LAMMPS_NS::Granular_NS::GranularModel));
+    cmd(lmp, "fix wall all wall/gran granular " + HERTZ + " zplane -5 NULL");
+  }
+  cmds(lmp, {"fix 1 all nve/sphere", "timestep 0.001", "run 1 post no"});
+  auto *wall = dynamic_cast<LAMMPS_NS::FixWallGran *>(lmp->modify->get_fix_by_id("wall"));
+  ASSERT_NE(wall, nullptr);
+  ASSERT_EQ(lmp->atom->nlocal, 2);
+  const int on_wall = (lmp->atom->tag[0] == 1) ? 0 : 1;    // the atom created first
+  EXPECT_EQ(wall->model->i, on_wall) << "GranularModel::i of the wall contact";
   delete lmp;
 }

@@ -12,6 +12,13 @@
 #                                      n_a = 3 law, the paper's two fits)
 #                      combined-growth the same, with radii that grow at constant volume
 #                                      (fix sinter/grow, modified Frenkel rate)
+#                      growth          the viscous law alone (n = 1) with radii that grow
+#                                      at constant volume, at the modified Frenkel rate
+#   --limit L        the fully sintered limit (README.md, "The fully sintered limit"):
+#                      phi     delta_p = phi r_p for every contact (default, the paper's)
+#                      volume  a contact stops once a particle fills its Voronoi cell
+#                              (fix sinter/grow volume; --model growth or combined-growth);
+#                              _volume appended to the run name
 #   --t-end T        simulated sintering time in s (default 180)
 #   --natoms N, --L L, --seed S   packing size, box edge (m), seed (default 2178, 60e-6, 4271)
 #   --tc-scale S     collision time / 5 ms, for deposition and sintering (default 1);
@@ -40,6 +47,7 @@ top=$(cd "$here/../.." && pwd)
 default_setup=free
 deposit_only=0
 model=sinter
+limit=phi
 lmp=$top/build/lmp out=$here/out np=2 n=1 t_end=180 natoms=2178 L=60e-6 seed=4271 name="" tc=1.0 dt_set="" setup=$default_setup
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -56,6 +64,7 @@ while [ $# -gt 0 ]; do
     --tc-scale) tc=$2; shift 2 ;;
     --dt) dt_set=$2; shift 2 ;;
     --setup) setup=$2; shift 2 ;;
+    --limit) limit=$2; shift 2 ;;
     --deposit-only) deposit_only=1; shift ;;
     --) shift; break ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
@@ -73,7 +82,17 @@ case $model in
   sinter) model_vars=(-var model sinter -var growth no); base=layer_n$n ;;
   combined) model_vars=(-var model combined -var growth no); base=layer_combined ;;
   combined-growth) model_vars=(-var model combined -var growth yes); base=layer_combined_growth ;;
-  *) echo "ERROR: unknown --model $model (sinter, combined or combined-growth)" >&2; exit 2 ;;
+  growth) model_vars=(-var model combined -var growth yes -var tau_a NULL -var n_a NULL); base=layer_growth ;;
+  *) echo "ERROR: unknown --model $model (sinter, combined, combined-growth or growth)" >&2; exit 2 ;;
+esac
+case $limit in
+  phi) ;;
+  volume)
+    case $model in
+      growth | combined-growth) model_vars+=(-var limit volume); base=${base}_volume ;;
+      *) echo "ERROR: --limit volume needs radii that grow (--model growth or combined-growth)" >&2; exit 2 ;;
+    esac ;;
+  *) echo "ERROR: unknown --limit $limit (phi or volume)" >&2; exit 2 ;;
 esac
 if [ "$model" != sinter ] && [ "$n" != 1 ]; then
   echo "ERROR: --model $model has the viscous law n = 1 (got --n $n)" >&2; exit 2
