@@ -133,6 +133,36 @@ TEST(Parallel, EveryStyleOnAllRanksMatchesOneRank)
   }
 }
 
+// the volume rule (fix sinter/grow volume): the fractions of ghost atoms reach the
+// contacts of every rank; FULL is chosen so that part of the packing fills its cells
+// during the run, and their contacts stop
+TEST(Parallel, VolumeRuleOnAllRanksMatchesOneRank)
+{
+  const std::string full = "0.6";
+  std::vector<double> share;
+  const Result on1 = expect_ranks_match_one(
+      [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
+        auto *lmp = open_lammps(comm);
+        auto p = family_packing("sinter/combined", newton, procs, 6, 3);
+        for (auto &line : p.dynamics)
+          if (line.rfind("fix grow ", 0) == 0) line += " volume 50 full " + full;
+        cmds(lmp, p.system);
+        cmds(lmp, p.dynamics);
+        cmd(lmp, "run 1000");
+        Result r = collect(lmp);
+        share.push_back(eval(lmp, "f_grow[5]"));
+        r.grown = eval(lmp, "f_grow[4]");
+        delete lmp;
+        return r;
+      },
+      "sinter/combined, volume rule");
+  report("share of full particles at the end (1 rank)", share.back());
+  report("largest V0 / V_cell at the end (1 rank)", on1.grown);
+  EXPECT_GT(share.back(), 0.05);
+  EXPECT_LT(share.back(), 0.95);
+  for (double s : share) EXPECT_EQ(s, share.back());
+}
+
 // hot necks that flow (tangential and rolling neck/viscous) in place of the friction
 TEST(Parallel, ViscousNecksOnAllRanksMatchOneRank)
 {
