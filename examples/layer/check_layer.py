@@ -166,6 +166,26 @@ def check_growth(path, dump):
     return ok
 
 
+def check_volume_rule(volume_csv, cells_csv, phi_csv):
+    """check 7: the volume rule lifts the cap and stops full particles only: while
+    neither acts (a short layer), its run is the phi run, every CSV figure; no particle's
+    V0 / V_cell above 1"""
+    with open(volume_csv) as f_v, open(phi_csv) as f_p:
+        v, p = f_v.read().splitlines(), f_p.read().splitlines()
+    cells = np.atleast_1d(np.genfromtxt(cells_csv, delimiter=",", names=True))
+    top = cells["cell_fraction_max"]
+    print(f"7. volume rule: {len(v) - 1} samples, largest V0/V_cell {top[0]:.4f} -> "
+          f"{top[-1]:.4f}, share of full particles at the end {cells['full_share'][-1]:g}")
+    ok = True
+    if v != p:
+        print("   FAIL: the volume rule's run differs from the phi run before either limit acts")
+        ok = False
+    if not (np.all(top <= 1.0) and np.all(cells["full_share"] == 0) and top[-1] > top[0]):
+        print("   FAIL: a particle fills more than its cell, or the cells do not fill")
+        ok = False
+    return ok
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("n1_csv")
@@ -175,6 +195,7 @@ def main():
     ap.add_argument("--stress-free", nargs="+", default=[])
     ap.add_argument("--combined")
     ap.add_argument("--growth", nargs=2, metavar=("CSV", "DUMP"))
+    ap.add_argument("--volume", nargs=3, metavar=("CSV", "CELLS_CSV", "PHI_CSV"))
     a = ap.parse_args()
     n1_csv, n1_dump, n3_csv = a.n1_csv, a.n1_dump, a.n3_csv
     n1 = np.atleast_1d(np.genfromtxt(n1_csv, delimiter=",", names=True))
@@ -221,6 +242,8 @@ def main():
         ok = check_combined(n1, n3, a.combined) and ok
     if a.growth:
         ok = check_growth(*a.growth) and ok
+    if a.volume:
+        ok = check_volume_rule(*a.volume) and ok
 
     print("PASS" if ok else "FAIL")
     return 0 if ok else 1

@@ -3,7 +3,8 @@
 # 5 diameters thick, 20 s of sintering, 2 MPI ranks) on one packing: n = 1 and
 # n = 3 in the default (free) set-up, and n = 1 as a film held by its substrate
 # and with a stress-free box but friction; the combined model without and with
-# radius growth; then the checks of check_layer.py.
+# radius growth; growth with the viscous law, with phi and with the volume rule;
+# then the checks of check_layer.py.
 # usage: test.sh LMP OUTDIR
 set -euo pipefail
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -12,7 +13,7 @@ lmp=$1 out=$2
 rm -rf "$out"
 mkdir -p "$out"
 for run in "--n 1" "--n 3" "--n 1 --setup substrate" "--n 1 --setup stress-free" \
-  "--model combined" "--model combined-growth"; do
+  "--model combined" "--model combined-growth" "--model growth" "--model growth --limit volume"; do
   bash "$here/run.sh" --lmp "$lmp" --out "$out" --np 2 --natoms 300 --L 22e-6 --t-end 20 $run \
     -- -var every 2 -var dump_every 20 | tee "$out/run.log"
   # Figure 5's table (and plot) has each run once, whichever runs are present
@@ -24,7 +25,8 @@ done
 /usr/bin/python3 "$here/check_layer.py" "$out/layer_n1.csv" "$out/layer_n1.dump" "$out/layer_n3.csv" \
   --constrained "$out/layer_n1_substrate.csv" --stress-free "$out/layer_n1_stress-free.csv" \
   "$out/layer_n1.csv" --combined "$out/layer_combined.csv" \
-  --growth "$out/layer_combined_growth.csv" "$out/layer_combined_growth.dump"
+  --growth "$out/layer_combined_growth.csv" "$out/layer_combined_growth.dump" \
+  --volume "$out/layer_growth_volume.csv" "$out/layer_growth_volume_volume.csv" "$out/layer_growth.csv"
 
 # bad set-up settings end in an ERROR that names them; an unstable barostat (time
 # constant far too short) stops the run with one
@@ -43,6 +45,8 @@ done <<'CASES'
 -var lateral_tau 0.0005|ERROR: Fix halt condition for fix-id barostat_unstable
 -var model both|ERROR: in.sinter
 -var growth yes|ERROR: in.sinter
+-var limit volume|ERROR: in.sinter
+-var limit both -var model combined -var growth yes|ERROR: in.sinter
 CASES
 if bash "$here/run.sh" --lmp "$lmp" --out "$out" --setup loose > "$out/bad.log" 2>&1; then
   echo "FAIL run.sh --setup loose did not stop"; exit 1
@@ -52,4 +56,8 @@ if bash "$here/run.sh" --lmp "$lmp" --out "$out" --model both > "$out/bad.log" 2
   echo "FAIL run.sh --model both did not stop"; exit 1
 fi
 grep "^ERROR: unknown --model" "$out/bad.log" || { echo "FAIL run.sh --model: no ERROR line"; exit 1; }
+if bash "$here/run.sh" --lmp "$lmp" --out "$out" --limit volume > "$out/bad.log" 2>&1; then
+  echo "FAIL run.sh --limit volume with the sinter law did not stop"; exit 1
+fi
+grep "^ERROR: --limit volume needs radii that grow" "$out/bad.log" || { echo "FAIL run.sh --limit: no ERROR line"; exit 1; }
 echo "ok   bad set-up settings end in an ERROR"
