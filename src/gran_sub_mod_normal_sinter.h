@@ -77,6 +77,7 @@ namespace Granular_NS {
     void read_damping(int index);
     void require(bool ok, const char *coeff, double value, const std::string &range) const;
     double size_factor(double rp) const { return (inv_rp_ref > 0.0) ? rp * inv_rp_ref : 1.0; }
+    enum { PSI_ZERO, PSI_ONE, PSI_HALF, PSI_GENERAL };
     int psi_case;                   // which closed form the plastic branches use
     double dt_warned;               // time step of the last time-step warning (0: none yet)
     bigint growth_checked;          // first step of the run checked for fix sinter/grow
