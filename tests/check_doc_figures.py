@@ -1380,6 +1380,35 @@ def flat(text):
     return re.sub(r"\s+", " ", text).strip()
 
 
+# the volume rule's cost (bench/README.md), callgrind counts inside the run loop
+VRC = "bench/reference/volume_rule_callgrind_17Dec26.csv"
+
+
+def vrc(quantity):
+    return bench(VRC, quantity)
+
+
+def vr_check():
+    return vrc("FixSinterGrow::check_volume") / vrc("checks")
+
+
+def vr_step():
+    return (vrc("Verlet::run") - vrc("FixSinterGrow::check_volume")) / vrc("steps")
+
+
+claims(
+    "bench/README.md",
+    ("A check (the\nradical Voronoi cells of voro++ for every particle) counts [[222.7]] M instructions, what\n"
+     "[[14.6]] of its steps count ([[15.2]] M each); at the layer example's interval of [[2500]] steps it\n"
+     "adds [[0.59]] % to a step",
+     lambda: vr_check() / 1e6, lambda: vr_check() / vr_step(), lambda: vr_step() / 1e6, lambda: 2500,
+     lambda: 100 * vr_check() / (2500 * vr_step())),
+    ("the fix's radii [[50.0]] % (the Newton solve of each radius alone [[44.4]] %), Pair [[41.2]] %.",
+     lambda: 100 * vrc("FixSinterGrow::pre_force") / vrc("Verlet::run"),
+     lambda: 100 * vrc("FixSinterGrow::conserved_radius") / vrc("Verlet::run"),
+     lambda: 100 * vrc("PairGranular::compute") / vrc("Verlet::run")),
+)
+
 def main():
     docs, raw = {}, {}
     failures = 0
