@@ -1380,6 +1380,78 @@ def flat(text):
     return re.sub(r"\s+", " ", text).strip()
 
 
+# the fully sintered limit from volume (examples/layer/README.md)
+GPHI = LAYER + "layer_growth.csv"
+GVOL = LAYER + "layer_growth_volume.csv"
+GVOL_CELLS = LAYER + "layer_growth_volume_volume.csv"
+S500F = LAYER + "layer500_tau66_free_volume.csv"
+S500F_CELLS = LAYER + "layer500_tau66_free_volume_volume.csv"
+S500H = LAYER + "layer500_tau66_held_volume.csv"
+S500H_CELLS = LAYER + "layer500_tau66_held_volume_volume.csv"
+
+
+def over_mf(rel, t):
+    return grown(rel, t) / modified_frenkel(t)
+
+
+def limit_row(label, rel, growth, solid=True):
+    neck = over_mf if growth else over_frenkel
+    figs = [lambda t=t: neck(rel, t) for t in (60, 120, 180)]
+    figs += [lambda: thickness_change(rel, 180), lambda: pct_change(rel, 180, "box_width_m"),
+             lambda: volume_change(rel, 180)]
+    if solid:
+        figs.append(lambda: at(rel, 180, "solid_fraction"))
+    return (("| " + label + " |", "### The fully sintered limit from volume"), *figs)
+
+
+def first_difference(a, b):
+    """the first time at which two layer runs' CSV lines differ"""
+    for t, x, y in zip(column(a, "t_s"), column(a, "x_over_rp"), column(b, "x_over_rp")):
+        if x != y:
+            return t
+    return math.nan
+
+
+def peak(rel, col):
+    return max(column(rel, col))
+
+
+rows(L, limit_row("φ = 0.2 (the paper's)", N1, False, solid=False),
+     limit_row("φ = 0.35", FREE35, False), limit_row("growth, φ = 0.2", GPHI, True),
+     limit_row("growth, volume rule", GVOL, True))
+claims(
+    L,
+    ("x over\n  the radius before growth [[0.4226]] at 150 s, [[0.4556]] at 180 s (+[[7.8]] %), where the same run\n"
+     "  with φ = 0.2 has stopped ([[0.4143]] and [[0.4171]], +[[0.7]] %). At 180 s it is at [[0.933]] of\n"
+     "  modified Frenkel (target: within 10 %), the φ = 0.2 run at [[0.854]].",
+     lambda: grown(GVOL, 150), lambda: grown(GVOL, 180), lambda: 100 * (grown(GVOL, 180) / grown(GVOL, 150) - 1),
+     lambda: grown(GPHI, 150), lambda: grown(GPHI, 180), lambda: 100 * (grown(GPHI, 180) / grown(GPHI, 150) - 1),
+     lambda: over_mf(GVOL, 180), lambda: over_mf(GPHI, 180)),
+    ("up to [[135]] s and part from [[138]] s", lambda: first_difference(GVOL, GPHI) - 3,
+     lambda: first_difference(GVOL, GPHI)),
+    ("The fullest particle's V0/V_cell rises from [[0.715]] to [[0.927]]\n  at 180 s",
+     lambda: at(GVOL_CELLS, 0, "cell_fraction_max"), lambda: at(GVOL_CELLS, 180, "cell_fraction_max")),
+    ("the share of full particles\n  stays [[0]], so in 180 s the rule never stops a contact",
+     lambda: peak(GVOL_CELLS, "full_share")),
+    ("without it the layer loses [[26.80]] % of its volume (the cap at φ = 0.2: [[22.83]] %,\n"
+     "  both with growth) and ends at a solid fraction of [[0.771]].",
+     lambda: -volume_change(GVOL, 180), lambda: -volume_change(GPHI, 180), lambda: at(GVOL, 180, "solid_fraction")),
+    ("its solid fraction reaches [[0.906]] at [[39]] s\n  ([[0.59]] τ_s), with the fullest cell at [[0.976]]",
+     lambda: at(S500F, 39, "solid_fraction"), lambda: column(S500F, "t_s")[-1], lambda: 39 / 66.6,
+     lambda: peak(S500F_CELLS, "cell_fraction_max")),
+    ("the film reaches a solid fraction of [[0.874]] at [[50]] s\n  (thickness −[[34.50]] %)",
+     lambda: peak(S500H, "solid_fraction"),
+     lambda: column(S500H, "t_s")[column(S500H, "solid_fraction").index(peak(S500H, "solid_fraction"))],
+     lambda: -thickness_change(S500H, 50)),
+    ("thickness −[[33.45]] % at\n  [[59]] s with the radii still growing (a/a0 [[1.126]] → [[1.154]]) and the solid fraction falling\n"
+     "  to [[0.860]]; its fullest cell, at [[0.964]] at [[43]] s, empties to [[0.936]].",
+     lambda: -thickness_change(S500H, 59), lambda: column(S500H, "t_s")[-1],
+     lambda: at(S500H, 50, "radius_over_a0"), lambda: at(S500H, 59, "radius_over_a0"),
+     lambda: at(S500H, 59, "solid_fraction"), lambda: peak(S500H_CELLS, "cell_fraction_max"),
+     lambda: column(S500H_CELLS, "t_s")[column(S500H_CELLS, "cell_fraction_max").index(peak(S500H_CELLS, "cell_fraction_max"))],
+     lambda: column(S500H_CELLS, "cell_fraction_max")[-1]),
+)
+
 # the volume rule's cost (bench/README.md), callgrind counts inside the run loop
 VRC = "bench/reference/volume_rule_callgrind_17Dec26.csv"
 
