@@ -62,7 +62,8 @@ static constexpr int MAX_CONTACTS = 64;
 FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr), nmax(0),
     nforced(0), natoms0(0), nroot_failed(0), volume_every(0), full_fraction(1.0), fraction(nullptr),
-    comm_fraction(0), fraction_max(0.0), full_share(0.0)
+    comm_fraction(0), fraction_max(0.0), full_share(0.0), checked(0), full_given(0),
+    ncells_empty(0)
 {
   Granular_NS::GranSubModNormalSinter::cite(lmp);
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -85,6 +86,7 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "full") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sinter/grow full", error);
       full_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      full_given = 1;
       if (!(full_fraction > 0.0 && full_fraction <= 1.0))
         error->all(FLERR, "Fix sinter/grow full {}: the solid fraction of a full particle must be in (0,1]",
                    arg[iarg + 1]);
@@ -93,7 +95,7 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Unknown fix sinter/grow keyword {}: expected wall, volume or full",
                  arg[iarg]);
   }
-  if (full_fraction != 1.0 && !volume_every)
+  if (full_given && !volume_every)
     error->all(FLERR, "Fix sinter/grow: keyword full needs the volume keyword (the volume rule)");
 
   scalar_flag = vector_flag = 1;
@@ -229,7 +231,9 @@ void FixSinterGrow::setup_pre_force(int)
 {
   grow_local();
   record_build();
-  if (volume_every) check_volume();
+  // the cells of the continuous run: checks at multiples of N (the first setup, before
+  // any check or restart file, makes one)
+  if (volume_every && (!checked || update->ntimestep % volume_every == 0)) check_volume();
 }
 
 /* ----------------------------------------------------------------------

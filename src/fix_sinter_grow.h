@@ -86,8 +86,12 @@ class FixSinterGrow : public Fix {
   std::string id_fraction;
   class FixStoreAtom *fraction;       // V0 / V_cell per atom (ghosts too)
   std::vector<double> cell_volume;    // of the owned atoms, at the last check
+  std::vector<int> cell_inside;       // their cells lie inside their spheres
   int comm_fraction;                  // forward comm of the fractions, not of the radii
   double fraction_max, full_share;    // largest V0 / V_cell, share of atoms with >= 1
+  int checked;                        // fractions known (a check or a restart file)
+  int full_given;                     // keyword full given
+  bigint ncells_empty;                // atoms without a cell, summed over checks
   void add_volume_rule();
   void init_volume_rule();
   void compute_cells();

@@ -52,16 +52,23 @@
 using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
-   the fractions: a per-atom store that migrates with the atoms and reaches
-   the ghosts when they are made (between checks by a forward communication)
+   the fractions: a per-atom store that migrates with the atoms, reaches the
+   ghosts when they are made (between checks by a forward communication) and
+   is kept in restart files, so that checks happen at multiples of N only and
+   a restarted or split run uses the cells of the continuous one
 ------------------------------------------------------------------------- */
 
 void FixSinterGrow::add_volume_rule()
 {
   id_fraction = std::string(id) + "_SINTER_GROW_FRACTION";
   fraction = dynamic_cast<FixStoreAtom *>(
-      modify->add_fix(fmt::format("{} {} STORE/ATOM 1 0 1 0", id_fraction, group->names[igroup])));
-  for (int i = 0; i < atom->nmax; i++) fraction->vstore[i] = -1.0;
+      modify->add_fix(fmt::format("{} {} STORE/ATOM 1 0 1 1", id_fraction, group->names[igroup])));
+  if (fraction->restart_reset) {
+    // a restart file holds the fractions of its last check
+    fraction->restart_reset = 0;
+    checked = 1;
+  } else
+    for (int i = 0; i < atom->nmax; i++) fraction->vstore[i] = -1.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -74,6 +81,8 @@ void FixSinterGrow::init_volume_rule()
   if (!fraction) error->all(FLERR, "Fix sinter/grow {} lost its storage fix {}", id, id_fraction);
   if (domain->triclinic)
     error->all(FLERR, "Fix sinter/grow volume: the Voronoi cells need an orthogonal box");
+  if (domain->dimension != 3)
+    error->all(FLERR, "Fix sinter/grow volume: the Voronoi cells need a 3d system");
   for (auto *other : modify->get_fix_by_style("^sinter/grow$"))
     if (other != this && dynamic_cast<FixSinterGrow *>(other)->volume_every)
       error->all(FLERR,
@@ -102,6 +111,10 @@ void FixSinterGrow::compute_cells()
   MPI_Allreduce(&amax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
   const double s = (all > 0.0) ? 1.0 / all : 1.0;
 
+  // the container: sub-domain and ghosts (periodic directions: a margin EPS, so that the
+  // ghosts on its faces are in), the box's faces in the others; blocks of about eight
+  // atoms, as compute voronoi/atom sizes them
+  constexpr double EPS = 0.01;
   double lo[3], hi[3];
   int nblock[3];
   for (int k = 0; k < 3; k++) {
@@ -110,9 +123,15 @@ void FixSinterGrow::compute_cells()
     if (!domain->periodicity[k]) {
       lo[k] = MAX(lo[k], domain->boxlo[k]);
       hi[k] = MIN(hi[k], domain->boxhi[k]);
+    } else {
+      lo[k] -= EPS / s;
+      hi[k] += EPS / s;
     }
-    nblock[k] = MAX(1, static_cast<int>((hi[k] - lo[k]) * s / 3.0));    // ~5 spheres a block
   }
+  const double per_block =
+      cbrt(MAX(nall, 1) / (8.0 * (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2])));
+  for (int k = 0; k < 3; k++)
+    nblock[k] = static_cast<int>(MIN((hi[k] - lo[k]) * per_block + 1.0, 1000.0));
   voro::container_poly con(lo[0] * s, hi[0] * s, lo[1] * s, hi[1] * s, lo[2] * s, hi[2] * s,
                            nblock[0], nblock[1], nblock[2], false, false, false, 8);
   double **x = atom->x;
@@ -122,21 +141,31 @@ void FixSinterGrow::compute_cells()
         x[i][2] >= lo[2] && x[i][2] <= hi[2])
       con.put(i, x[i][0] * s, x[i][1] * s, x[i][2] * s, radius[i] * s);
 
+  // the volume of each cell and whether it lies inside its sphere (its farthest vertex
+  // within the radius): no pore is left to the particle. 0 for a cell voro++ finds empty.
   cell_volume.assign(nlocal, 0.0);
+  cell_inside.assign(nlocal, 0);
   voro::voronoicell cell;
   voro::c_loop_all loop(con);
   const double s3 = s * s * s;
   if (loop.start()) do {
       const int i = loop.pid();
-      if (i < nlocal && (mask[i] & groupbit) && con.compute_cell(cell, loop))
+      if (i < nlocal && (mask[i] & groupbit) && con.compute_cell(cell, loop)) {
         cell_volume[i] = cell.volume() / s3;
+        const double r = radius[i] * s;
+        cell_inside[i] = (cell.max_radius_squared() <= r * r) ? 1 : 0;
+      }
     } while (loop.inc());
 }
 
 /* ----------------------------------------------------------------------
    V0 / V_cell of the owned atoms of the group over that of a full atom (-1
-   for the others), then to the ghosts; the largest V0 / V_cell and the share
-   of full atoms for the output
+   for the others; 1 for one whose cell lies inside its sphere, or that has
+   no cell), then to the ghosts; the largest V0 / V_cell and the share of
+   full atoms for the output. The caps of fix sinter/grow are exact while no
+   point lies in three spheres, so that its V0 <= sphere within the cell <=
+   V_cell: V0 / V_cell reaches 1 only where the caps overlap, the cell inside
+   the sphere is the geometric test of a full particle.
 ------------------------------------------------------------------------- */
 
 void FixSinterGrow::check_volume()
@@ -146,12 +175,15 @@ void FixSinterGrow::check_volume()
   const int *mask = atom->mask;
   double *f = fraction->vstore;
   double local[3] = {0.0, 0.0, 0.0}, all[3];
+  bigint local_empty = 0, empty;
   for (int i = 0; i < atom->nlocal; i++) {
     f[i] = -1.0;
     if (!(mask[i] & groupbit)) continue;
     const double v0 = 4.0 / 3.0 * MathConst::MY_PI * a0[i] * a0[i] * a0[i];
     const double solid = (cell_volume[i] > 0.0) ? v0 / cell_volume[i] : 0.0;
-    f[i] = solid / full_fraction;
+    f[i] = (cell_inside[i] || cell_volume[i] <= 0.0) ? MAX(1.0, solid / full_fraction)
+                                                     : solid / full_fraction;
+    if (cell_volume[i] <= 0.0) local_empty++;
     local[0] += (f[i] >= 1.0) ? 1.0 : 0.0;
     local[1] += 1.0;
     local[2] = MAX(local[2], solid);
@@ -160,6 +192,15 @@ void FixSinterGrow::check_volume()
   MPI_Allreduce(&local[2], &all[2], 1, MPI_DOUBLE, MPI_MAX, world);
   full_share = (all[1] > 0.0) ? all[0] / all[1] : 0.0;
   fraction_max = all[2];
+  MPI_Allreduce(&local_empty, &empty, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (empty > 0 && ncells_empty == 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix sinter/grow volume: {} atoms without a Voronoi cell (covered by their "
+                   "neighbours' power cells) count as full; further ones are counted, not "
+                   "reported",
+                   empty);
+  ncells_empty += empty;
+  checked = 1;
   comm_fraction = 1;
   comm->forward_comm(this);
   comm_fraction = 0;
@@ -181,6 +222,7 @@ const double *FixSinterGrow::local_solid_fraction() const
 void Granular_NS::GranSubModNormalSinter::find_volume_rule()
 {
   volume_step = update->ntimestep;
+  volume_run = update->firststep;
   volume_fraction = nullptr;
   for (auto *f : modify->get_fix_by_style("^sinter/grow$")) {
     const double *v = dynamic_cast<FixSinterGrow *>(f)->local_solid_fraction();

@@ -80,7 +80,7 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   dt_warned = 0.0;
   growth_checked = -1;
   volume_fraction = nullptr;
-  volume_step = -1;
+  volume_step = volume_run = -1;
   nroot_failed = 0;
   Fep = 0.0;
   inv_rp_ref = 0.0;
@@ -234,7 +234,7 @@ template <int PSI> inline double GranSubModNormalSinter::stiffness(double x) con
 
 template <int PSI>
 inline double GranSubModNormalSinter::elastoplastic_force(double delta, double rp, double inv_rp,
-                                                          double &delta_p) const
+                                                          double &delta_p, bool past_phi) const
 {
   const double dpc = phi * rp;
   double f = stiffness<PSI>(delta_p * inv_rp) * (delta - delta_p);
@@ -249,7 +249,7 @@ inline double GranSubModNormalSinter::elastoplastic_force(double delta, double r
   } else if (f < -kc * delta) {
     // below the cohesive line -kc delta: the plastic overlap shrinks; beyond dpc
     // (sintered past phi by the volume rule) on the line of k = kcrit
-    const double beyond = (delta_p > dpc) ? (kcrit + kc) / kcrit * delta : 0.0;
+    const double beyond = (past_phi && delta_p > dpc) ? (kcrit + kc) / kcrit * delta : 0.0;
     if (beyond > dpc)
       delta_p = beyond;
     else
@@ -310,7 +310,22 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
   const double size = size_factor(c.rp);
   fa_contact = fa * size;
 
-  Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p);
+  // the fully sintered limit: delta_p = phi r_p, or with fix sinter/grow's volume rule
+  // until an atom of the contact fills its Voronoi cell (cap: geometric bound r_p)
+  double cap = phi, cap_n = phin, cap_na = phin_a;
+  bool sinters = true, past_phi = false;
+  if (volume_step != update->ntimestep || volume_run != update->firststep) find_volume_rule();
+  if (volume_fraction) {
+    const double fi = volume_fraction[gm->i];
+    const double fj = c.wall ? -1.0 : volume_fraction[gm->j];
+    if (fi >= 0.0 || fj >= 0.0) {
+      cap = cap_n = cap_na = 1.0;
+      past_phi = true;
+      sinters = (fi < 1.0 && fj < 1.0);
+    }
+  }
+
+  Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p, past_phi);
 
   if (gm->history_update) {
     check_timestep(c.scale * kcrit);
@@ -319,19 +334,6 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     // following run (or a restart) recomputes from the history, so that a run split
     // in two is one run. The branches are applied again to the sintered delta_p
     // (a projection: a second call at the same delta changes nothing).
-    // the fully sintered limit: delta_p = phi r_p, or with fix sinter/grow's volume rule
-    // until an atom of the contact fills its Voronoi cell (cap: geometric bound r_p)
-    double cap = phi, cap_n = phin, cap_na = phin_a;
-    bool sinters = true;
-    if (volume_step != update->ntimestep) find_volume_rule();
-    if (volume_fraction) {
-      const double fi = volume_fraction[gm->i];
-      const double fj = c.wall ? -1.0 : volume_fraction[gm->j];
-      if (fi >= 0.0 || fj >= 0.0) {
-        cap = cap_n = cap_na = 1.0;
-        sinters = (fi < 1.0 && fj < 1.0);
-      }
-    }
     if (sinters && (tau_s > 0.0 || inv_fa_tau_a > 0.0)) {
       // rates of the contact: 1 / (f_a tau) at its temperature and size
       const double shift = temperature_dependent ? inverse_shift() : 1.0;
@@ -355,7 +357,7 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
             ? sinter_step<3>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, cap, cap_na)
             : sinter_step<0>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, cap, cap_na);
       }
-      Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p);
+      Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p, past_phi);
     }
     history[0] = delta_p / c.scale;
     history[1] = stiffness<PSI>(delta_p * inv_rp);

@@ -113,7 +113,9 @@ namespace Granular_NS {
     // the laws for two spheres at overlap delta with r_p = 2 R_eff (inv_rp = 1 / r_p):
     // f_ep = k(delta_p) (delta - delta_p) after the plastic branches update delta_p
     template <int PSI>
-    double elastoplastic_force(double delta, double rp, double inv_rp, double &delta_p) const;
+    // (past_phi: a contact of the volume rule, whose delta_p may exceed phi r_p)
+    double elastoplastic_force(double delta, double rp, double inv_rp, double &delta_p,
+                               bool past_phi) const;
     // one sintering step of length dt at elasto-plastic force fep (paper eq. 4), with
     // rate = 1/(f_a tau) and exponent e (NS: the compiled case of e, 0: any)
     template <int NS>
@@ -141,9 +143,9 @@ namespace Granular_NS {
     void check_growth();
     // fix sinter/grow's volume rule: its per-atom local solid fraction V0 / V_cell
     // (owned and ghost atoms, -1 outside its group; nullptr: no rule), looked up once
-    // per step (find_volume_rule(), gran_sub_mod_normal_sinter_volume.cpp)
+    // per step (find_volume_rule(), fix_sinter_grow_volume.cpp)
     const double *volume_fraction;
-    bigint volume_step;
+    bigint volume_step, volume_run;
     void find_volume_rule();
 
    public:

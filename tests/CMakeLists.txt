@@ -23,7 +23,7 @@ add_test(NAME glass COMMAND test_glass)
 add_test(NAME size COMMAND test_size)
 add_test(NAME combined COMMAND test_combined)
 add_test(NAME neck_volume COMMAND test_neck_volume)
-add_test(NAME volume_rule COMMAND test_volume_rule)
+add_test(NAME volume_rule COMMAND test_volume_rule WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME neck_viscous COMMAND test_neck_viscous WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the root finder is a header of the package alone
 target_include_directories(test_family PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1384,6 +1384,8 @@ def flat(text):
 GPHI = LAYER + "layer_growth.csv"
 GVOL = LAYER + "layer_growth_volume.csv"
 GVOL_CELLS = LAYER + "layer_growth_volume_volume.csv"
+GVIS = LAYER + "layer_growth_volume_viscous.csv"
+GVIS_CELLS = LAYER + "layer_growth_volume_viscous_volume.csv"
 S500F = LAYER + "layer500_tau66_free_volume.csv"
 S500F_CELLS = LAYER + "layer500_tau66_free_volume_volume.csv"
 S500H = LAYER + "layer500_tau66_held_volume.csv"
@@ -1418,7 +1420,8 @@ def peak(rel, col):
 
 rows(L, limit_row("φ = 0.2 (the paper's)", N1, False, solid=False),
      limit_row("φ = 0.35", FREE35, False), limit_row("growth, φ = 0.2", GPHI, True),
-     limit_row("growth, volume rule", GVOL, True))
+     limit_row("growth, volume rule", GVOL, True),
+     limit_row("growth, volume rule, held film, viscous necks", GVIS, True))
 claims(
     L,
     ("x over\n  the radius before growth [[0.4226]] at 150 s, [[0.4556]] at 180 s (+[[7.8]] %), where the same run\n"
@@ -1436,6 +1439,23 @@ claims(
     ("without it the layer loses [[26.80]] % of its volume (the cap at φ = 0.2: [[22.83]] %,\n"
      "  both with growth) and ends at a solid fraction of [[0.771]].",
      lambda: -volume_change(GVOL, 180), lambda: -volume_change(GPHI, 180), lambda: at(GVOL, 180, "solid_fraction")),
+    ("loses [[16.25]] % of its thickness by 180 s (viscous necks without growth: [[14.95]] % at\n"
+     "  φ = 0.2, [[18.73]] % at φ = 0.35; target ≥ 25 %). Cause by cause: the cap no longer limits\n"
+     "  it (its fullest cell [[0.862]], none full); the law's rate bounds it, as the free layer of\n"
+     "  the same law loses [[26.80]] % of its volume in 180 s",
+     lambda: -thickness_change(GVIS, 180), lambda: -thickness_change(VISC, 180),
+     lambda: -thickness_change(VISC35, 180), lambda: at(GVIS_CELLS, 180, "cell_fraction_max"),
+     lambda: -volume_change(GVOL, 180)),
+    ("its necks at\n  [[0.800]] of modified Frenkel at 180 s against the free layer's [[0.933]]",
+     lambda: over_mf(GVIS, 180), lambda: over_mf(GVOL, 180)),
+    ("so it loses [[16.25]] % of its volume against\n  [[26.80]] %; and its radii grow by [[1.25]] %",
+     lambda: -volume_change(GVIS, 180), lambda: -volume_change(GVOL, 180),
+     lambda: 100 * (at(GVIS, 180, "radius_over_a0") - 1)),
+    ("In units of τ_s, 180 s is [[0.27]] τ_s: the 500-particle film\n  held at its width (frictionless, "
+     "τ_s = 66.6 s) has lost [[21.01]] % there and passes 25 %\n  at [[24]] s ([[0.36]] τ_s, −[[25.30]] %).",
+     lambda: 180 / 666.0, lambda: -thickness_change(S500H, 18),
+     lambda: next(t for t in column(S500H, "t_s") if thickness_change(S500H, t) <= -25.0),
+     lambda: 24 / 66.6, lambda: -thickness_change(S500H, 24)),
     ("its solid fraction reaches [[0.906]] at [[39]] s\n  ([[0.59]] τ_s), with the fullest cell at [[0.976]]",
      lambda: at(S500F, 39, "solid_fraction"), lambda: column(S500F, "t_s")[-1], lambda: 39 / 66.6,
      lambda: peak(S500F_CELLS, "cell_fraction_max")),

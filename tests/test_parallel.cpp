@@ -139,7 +139,7 @@ TEST(Parallel, EveryStyleOnAllRanksMatchesOneRank)
 TEST(Parallel, VolumeRuleOnAllRanksMatchesOneRank)
 {
   const std::string full = "0.6";
-  std::vector<double> share;
+  std::vector<double> share, top;
   const Result on1 = expect_ranks_match_one(
       [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
         auto *lmp = open_lammps(comm);
@@ -151,7 +151,8 @@ TEST(Parallel, VolumeRuleOnAllRanksMatchesOneRank)
         cmd(lmp, "run 1000");
         Result r = collect(lmp);
         share.push_back(eval(lmp, "f_grow[5]"));
-        r.grown = eval(lmp, "f_grow[4]");
+        top.push_back(eval(lmp, "f_grow[4]"));
+        r.grown = top.back();
         delete lmp;
         return r;
       },
@@ -161,6 +162,8 @@ TEST(Parallel, VolumeRuleOnAllRanksMatchesOneRank)
   EXPECT_GT(share.back(), 0.05);
   EXPECT_LT(share.back(), 0.95);
   for (double s : share) EXPECT_EQ(s, share.back());
+  EXPECT_GT(on1.grown, 0.5) << "largest V0 / V_cell";
+  for (double t : top) EXPECT_NEAR(t, top.back(), 1e-12) << "largest V0 / V_cell";
 }
 
 // hot necks that flow (tangential and rolling neck/viscous) in place of the friction

@@ -14,7 +14,8 @@
 //   with the rule off the same contacts stop at phi r_p;
 // - full (keyword full below 0.853): no contact sinters, pair or wall: the history is
 //   that of the same run without a sintering law (tau_s NULL), bit for bit;
-// - a run split in two = one run; bad input ends in an ERROR naming it.
+// - a run split in two, or continued from a restart file, between checks = one run; bad
+//   input ends in an ERROR naming it.
 
 #include "lammps_fixture.h"
 
@@ -23,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -165,23 +167,42 @@ TEST(VolumeRule, FullParticlesStopTheirPairAndWallContacts)
   delete lmp;
 }
 
-// a run split in two at a check = one run (the next run's setup checks the same cells)
-TEST(VolumeRule, RunSplitInTwoIsOneRun)
+// a run split in two, or continued from a restart file, between checks = one run: the
+// checks stay at multiples of N (the fractions of the last one are in the restart file)
+TEST(VolumeRule, RunSplitOrRestartedIsOneRun)
 {
   auto *one = cube_layer("volume 3");
   cmd(one, "run 12 post no");
   auto *split = cube_layer("volume 3");
-  cmds(split, {"run 6 post no", "run 6 post no"});
-  const History a = history(one), b = history(split);
-  report("split - one run: pair delta_p", b.pair - a.pair);
-  report("split - one run: wall delta_p", b.wall_lo - a.wall_lo);
-  EXPECT_EQ(a.pair, b.pair);
-  EXPECT_EQ(a.wall_lo, b.wall_lo);
-  EXPECT_EQ(a.radius, b.radius);
+  cmds(split, {"run 7 post no", "run 5 post no"});
+  auto *first = cube_layer("volume 3");
+  cmds(first, {"run 7 post no", "write_restart volume_rule.restart"});
+  delete first;
+  auto *restarted = open_lammps();
+  cmds(restarted, {"read_restart volume_rule.restart", "comm_modify vel yes",
+                   "fix wlo all wall/gran granular " + law(1, "20") + " zplane 0 NULL contacts",
+                   "fix whi all wall/gran granular " + law(1, "20") + " zplane NULL " + num(L) +
+                       " contacts",
+                   "fix grow all sinter/grow wall wlo wall whi volume 3", "neighbor 0.5 bin",
+                   "fix 1 all nve/sphere", "timestep " + num(DT),
+                   "compute pl all pair/local p13 cutoff radius",
+                   "compute dp all reduce max c_pl inputs local",
+                   "compute dp_lo all reduce max f_wlo[9]", "compute dp_hi all reduce max f_whi[9]",
+                   "thermo_style custom step f_grow c_dp c_dp_lo c_dp_hi", "run 5 post no"});
+  const History a = history(one);
+  for (auto *lmp : {split, restarted}) {
+    const History b = history(lmp);
+    report("split or restarted - one run: pair delta_p", b.pair - a.pair);
+    EXPECT_EQ(a.pair, b.pair);
+    EXPECT_EQ(a.wall_lo, b.wall_lo);
+    EXPECT_EQ(a.radius, b.radius);
+  }
   EXPECT_GT(a.pair, 1.01 * PHI * a.radius) << "still sintering at step 12";
   EXPECT_LT(a.pair, 0.999 * (2 * a.radius - L));
   delete one;
   delete split;
+  delete restarted;
+  std::remove("volume_rule.restart");
 }
 
 TEST(VolumeRule, BadInputIsNamed)
@@ -195,13 +216,24 @@ TEST(VolumeRule, BadInputIsNamed)
         Bad{"fix g all sinter/grow volume", "fix sinter/grow volume"},
         Bad{"fix g all sinter/grow volume 10 full 1.5", "must be in (0,1]"},
         Bad{"fix g all sinter/grow volume 10 full 0", "must be in (0,1]"},
-        Bad{"fix g all sinter/grow full 0.9", "keyword full needs the volume keyword"}}) {
+        Bad{"fix g all sinter/grow full 0.9", "keyword full needs the volume keyword"},
+        Bad{"fix g all sinter/grow full 1", "keyword full needs the volume keyword"}}) {
     auto *lmp = cube_layer("");
     cmd(lmp, "unfix grow");
     const std::string err = error_of(lmp, b.command);
     EXPECT_NE(err.find(b.message), std::string::npos) << b.command << ": \"" << err << "\"";
     delete lmp;
   }
+  // a 2d system
+  auto *flat = open_lammps();
+  cmds(flat, {"units si", "dimension 2", "atom_style sphere", "boundary p p p",
+              "comm_modify vel yes", "region box block 0 4 0 4 -0.5 0.5", "create_box 1 box",
+              "create_atoms 1 single 1 1 0", "set group all diameter 2.0",
+              "set group all density 1.0", "pair_style granular", "pair_coeff * * " + law(1, "20"),
+              "fix g all sinter/grow volume 5", "fix 2d all enforce2d"});
+  const std::string err2d = error_of(flat, "run 0 post no");
+  EXPECT_NE(err2d.find("need a 3d system"), std::string::npos) << err2d;
+  delete flat;
   // two volume rules
   auto *lmp = cube_layer("volume 5");
   cmds(lmp, {"group one id 1", "group rest id 2:4", "unfix grow",
