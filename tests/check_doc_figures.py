@@ -1459,17 +1459,18 @@ claims(
     ("its solid fraction reaches [[0.906]] at [[39]] s\n  ([[0.59]] τ_s), with the fullest cell at [[0.976]]",
      lambda: at(S500F, 39, "solid_fraction"), lambda: column(S500F, "t_s")[-1], lambda: 39 / 66.6,
      lambda: peak(S500F_CELLS, "cell_fraction_max")),
-    ("the film reaches a solid fraction of [[0.874]] at [[50]] s\n  (thickness −[[34.50]] %)",
+    ("the film reaches a solid fraction of [[0.874]] at [[50]] s\n  (thickness −[[34.49]] %)",
      lambda: peak(S500H, "solid_fraction"),
      lambda: column(S500H, "t_s")[column(S500H, "solid_fraction").index(peak(S500H, "solid_fraction"))],
      lambda: -thickness_change(S500H, 50)),
-    ("thickness −[[33.45]] % at\n  [[59]] s with the radii still growing (a/a0 [[1.126]] → [[1.154]]) and the solid fraction falling\n"
-     "  to [[0.860]]; its fullest cell, at [[0.964]] at [[43]] s, empties to [[0.936]].",
-     lambda: -thickness_change(S500H, 59), lambda: column(S500H, "t_s")[-1],
-     lambda: at(S500H, 50, "radius_over_a0"), lambda: at(S500H, 59, "radius_over_a0"),
-     lambda: at(S500H, 59, "solid_fraction"), lambda: peak(S500H_CELLS, "cell_fraction_max"),
+    ("thickness −[[28.63]] % at\n  [[80]] s with the radii still growing (a/a0 [[1.126]] → [[1.198]]) and the solid fraction falling\n"
+     "  to [[0.802]]; its fullest cell, at [[0.964]] at [[43]] s, empties to [[0.908]], and the share of\n"
+     "  full particles stays [[0]].",
+     lambda: -thickness_change(S500H, 80), lambda: column(S500H, "t_s")[-1],
+     lambda: at(S500H, 50, "radius_over_a0"), lambda: at(S500H, 80, "radius_over_a0"),
+     lambda: at(S500H, 80, "solid_fraction"), lambda: peak(S500H_CELLS, "cell_fraction_max"),
      lambda: column(S500H_CELLS, "t_s")[column(S500H_CELLS, "cell_fraction_max").index(peak(S500H_CELLS, "cell_fraction_max"))],
-     lambda: column(S500H_CELLS, "cell_fraction_max")[-1]),
+     lambda: column(S500H_CELLS, "cell_fraction_max")[-1], lambda: peak(S500H_CELLS, "full_share")),
 )
 
 # the volume rule's cost (bench/README.md), callgrind counts inside the run loop
