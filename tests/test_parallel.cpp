@@ -140,23 +140,26 @@ TEST(Parallel, VolumeRuleOnAllRanksMatchesOneRank)
 {
   const std::string full = "0.6";
   std::vector<double> share, top;
-  const Result on1 = expect_ranks_match_one(
-      [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
-        auto *lmp = open_lammps(comm);
-        auto p = family_packing("sinter/combined", newton, procs, 6, 3);
-        for (auto &line : p.dynamics)
-          if (line.rfind("fix grow ", 0) == 0) line += " volume 50 full " + full;
-        cmds(lmp, p.system);
-        cmds(lmp, p.dynamics);
-        cmd(lmp, "run 1000");
-        Result r = collect(lmp);
-        share.push_back(eval(lmp, "f_grow[5]"));
-        top.push_back(eval(lmp, "f_grow[4]"));
-        r.grown = top.back();
-        delete lmp;
-        return r;
-      },
-      "sinter/combined, volume rule");
+  auto run = [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
+    auto *lmp = open_lammps(comm);
+    auto p = family_packing("sinter/combined", newton, procs, 6, 3);
+    for (auto &line : p.dynamics)
+      if (line.rfind("fix grow ", 0) == 0) line += " volume 50 full " + full;
+    cmds(lmp, p.system);
+    cmds(lmp, p.dynamics);
+    cmd(lmp, "run 1000");
+    Result r = collect(lmp);
+    share.push_back(eval(lmp, "f_grow[5]"));
+    top.push_back(eval(lmp, "f_grow[4]"));
+    r.grown = top.back();
+    delete lmp;
+    return r;
+  };
+  const Result on1 = expect_ranks_match_one(run, "sinter/combined, volume rule");
+  // the cells cut at sub-domain faces across the non-periodic direction, too
+  const std::string zgrid = "1 1 " + std::to_string(world_size());
+  expect_same(run(MPI_COMM_WORLD, "on", zgrid), on1,
+              "sinter/combined, volume rule, grid " + zgrid + " vs 1 rank");
   report("share of full particles at the end (1 rank)", share.back());
   report("largest V0 / V_cell at the end (1 rank)", on1.grown);
   EXPECT_GT(share.back(), 0.05);
