@@ -216,6 +216,16 @@ VISC = LAYER + "layer_n1_viscous.csv"
 N1_FL = LAYER + "layer_n1_frictionless.csv"
 VISC35 = LAYER + "layer_n1_viscous_phi0.35.csv"
 FREE35 = LAYER + "layer_n1_phi0.35.csv"
+# the fully sintered limit from volume (growth; _volume.csv: the cells' fractions)
+GPHI = LAYER + "layer_growth.csv"
+GVOL = LAYER + "layer_growth_volume.csv"
+GVOL_CELLS = LAYER + "layer_growth_volume_volume.csv"
+GVIS = LAYER + "layer_growth_volume_viscous.csv"
+GVIS_CELLS = LAYER + "layer_growth_volume_viscous_volume.csv"
+S500F = LAYER + "layer500_tau66_free_volume.csv"
+S500F_CELLS = LAYER + "layer500_tau66_free_volume_volume.csv"
+S500H = LAYER + "layer500_tau66_held_volume.csv"
+S500H_CELLS = LAYER + "layer500_tau66_held_volume_volume.csv"
 LOG_VISC = "examples/layer/log.17Dec26.layer_n1_viscous.g++.2"
 LOG_N1 = "examples/layer/log.15Dec26.layer_n1.g++.2"
 LOG_COMB = "examples/layer/log.15Dec26.layer_combined.g++.2"
@@ -1381,15 +1391,6 @@ def flat(text):
 
 
 # the fully sintered limit from volume (examples/layer/README.md)
-GPHI = LAYER + "layer_growth.csv"
-GVOL = LAYER + "layer_growth_volume.csv"
-GVOL_CELLS = LAYER + "layer_growth_volume_volume.csv"
-GVIS = LAYER + "layer_growth_volume_viscous.csv"
-GVIS_CELLS = LAYER + "layer_growth_volume_viscous_volume.csv"
-S500F = LAYER + "layer500_tau66_free_volume.csv"
-S500F_CELLS = LAYER + "layer500_tau66_free_volume_volume.csv"
-S500H = LAYER + "layer500_tau66_held_volume.csv"
-S500H_CELLS = LAYER + "layer500_tau66_held_volume_volume.csv"
 
 
 def over_mf(rel, t):

@@ -45,6 +45,24 @@ std::string law(int type, const std::string &tau_s)
          " 1 damping velocity tangential linear_nohistory 0 0";
 }
 
+// what the layer needs besides its atoms and pair coefficients (also after read_restart):
+// the two walls, fix sinter/grow with GROW after "wall wlo wall whi", the integrator and
+// the outputs of history()
+std::vector<std::string> cube_layer_dynamics(const std::string &grow, const std::string &tau_s,
+                                             double scale)
+{
+  const double l = L * scale;
+  return {"fix wlo all wall/gran granular " + law(1, tau_s) + " zplane 0 NULL contacts",
+          "fix whi all wall/gran granular " + law(1, tau_s) + " zplane NULL " + num(l) +
+              " contacts",
+          "fix grow all sinter/grow wall wlo wall whi " + grow,
+          "neighbor " + num(0.5 * scale) + " bin", "fix 1 all nve/sphere", "timestep " + num(DT),
+          "compute neck all neck/radius", "compute dp_lo all reduce max f_wlo[9]",
+          "compute dp_hi all reduce max f_whi[9]", "compute pl all pair/local p13 cutoff radius",
+          "compute dp all reduce max c_pl inputs local",
+          "thermo_style custom step f_grow c_dp c_dp_lo c_dp_hi"};
+}
+
 // the layer in units of SCALE (1: a0 = 1; 1e-6: micrometres); grow: the fix sinter/grow
 // command's keywords after "wall wlo wall whi"
 LAMMPS_NS::LAMMPS *cube_layer(const std::string &grow, const std::string &tau_s = "20",
@@ -61,15 +79,8 @@ LAMMPS_NS::LAMMPS *cube_layer(const std::string &grow, const std::string &tau_s 
                    num((i + 0.5) * l) + " " + num((j + 0.5) * l) + " " + num(0.5 * l));
   cmds(lmp, {"set group all diameter " + num(2 * scale), "set group all density 1.0",
              "pair_style granular", "pair_coeff 1 1 " + law(1, tau_s),
-             "pair_coeff 2 2 " + law(2, tau_s),
-             "fix wlo all wall/gran granular " + law(1, tau_s) + " zplane 0 NULL contacts",
-             "fix whi all wall/gran granular " + law(1, tau_s) + " zplane NULL " + num(l) +
-                 " contacts",
-             "fix grow all sinter/grow wall wlo wall whi " + grow, "neighbor " + num(0.5 * scale) + " bin",
-             "fix 1 all nve/sphere", "timestep " + num(DT), "compute neck all neck/radius",
-             "compute dp_lo all reduce max f_wlo[9]", "compute dp_hi all reduce max f_whi[9]",
-             "compute pl all pair/local p13 cutoff radius", "compute dp all reduce max c_pl inputs local",
-             "thermo_style custom step f_grow c_dp c_dp_lo c_dp_hi"});
+             "pair_coeff 2 2 " + law(2, tau_s)});
+  cmds(lmp, cube_layer_dynamics(grow, tau_s, scale));
   return lmp;
 }
 
@@ -179,16 +190,9 @@ TEST(VolumeRule, RunSplitOrRestartedIsOneRun)
   cmds(first, {"run 7 post no", "write_restart volume_rule.restart"});
   delete first;
   auto *restarted = open_lammps();
-  cmds(restarted, {"read_restart volume_rule.restart", "comm_modify vel yes",
-                   "fix wlo all wall/gran granular " + law(1, "20") + " zplane 0 NULL contacts",
-                   "fix whi all wall/gran granular " + law(1, "20") + " zplane NULL " + num(L) +
-                       " contacts",
-                   "fix grow all sinter/grow wall wlo wall whi volume 3", "neighbor 0.5 bin",
-                   "fix 1 all nve/sphere", "timestep " + num(DT),
-                   "compute pl all pair/local p13 cutoff radius",
-                   "compute dp all reduce max c_pl inputs local",
-                   "compute dp_lo all reduce max f_wlo[9]", "compute dp_hi all reduce max f_whi[9]",
-                   "thermo_style custom step f_grow c_dp c_dp_lo c_dp_hi", "run 5 post no"});
+  cmds(restarted, {"read_restart volume_rule.restart", "comm_modify vel yes"});
+  cmds(restarted, cube_layer_dynamics("volume 3", "20", 1.0));
+  cmd(restarted, "run 5 post no");
   const History a = history(one);
   for (auto *lmp : {split, restarted}) {
     const History b = history(lmp);
