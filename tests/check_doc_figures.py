@@ -1493,6 +1493,12 @@ def vr_check():
     return vrc("FixSinterGrow::check_volume") / vrc("checks")
 
 
+def volume_every():
+    """the layer example's steps between the volume rule's checks (in.sinter's default)"""
+    text = open(path("examples/layer/in.sinter")).read()
+    return int(re.search(r"^variable\s+volume_every\s+index\s+(\d+)", text, re.M).group(1))
+
+
 def vr_step():
     return (vrc("Verlet::run") - vrc("FixSinterGrow::check_volume")) / vrc("steps")
 
@@ -1502,8 +1508,8 @@ claims(
     ("A check (the\nradical Voronoi cells of voro++ for every particle) counts [[222.7]] M instructions, what\n"
      "[[14.6]] of its steps count ([[15.2]] M each); at the layer example's interval of [[2500]] steps it\n"
      "adds [[0.59]] % to a step",
-     lambda: vr_check() / 1e6, lambda: vr_check() / vr_step(), lambda: vr_step() / 1e6, lambda: 2500,
-     lambda: 100 * vr_check() / (2500 * vr_step())),
+     lambda: vr_check() / 1e6, lambda: vr_check() / vr_step(), lambda: vr_step() / 1e6, lambda: volume_every(),
+     lambda: 100 * vr_check() / (volume_every() * vr_step())),
     ("the fix's radii [[50.0]] % (the Newton solve of each radius alone [[44.4]] %), Pair [[41.2]] %.",
      lambda: 100 * vrc("FixSinterGrow::pre_force") / vrc("Verlet::run"),
      lambda: 100 * vrc("FixSinterGrow::conserved_radius") / vrc("Verlet::run"),
