@@ -41,14 +41,17 @@ namespace {
 
 /* ----------------------------------------------------------------------
    the displacement xi carried into the tangent plane of normal nx, its
-   length kept (as LAMMPS's history models rotate theirs)
+   length kept, as LAMMPS's history models rotate theirs, and as they only
+   once its normal component exceeds EPSILON = 1e-10 of it (linear_history:
+   of the Coulomb limit): a contact whose plane has not turned keeps xi
 ------------------------------------------------------------------------- */
 
 inline void rotate_into_plane(double *xi, const double *nx)
 {
+  constexpr double EPSILON_SQ = 1e-20;
   const double xn = dot3(xi, nx);
-  if (xn == 0.0) return;
   const double len2 = dot3(xi, xi);
+  if (xn * xn <= EPSILON_SQ * len2) return;
   for (int i = 0; i < 3; i++) xi[i] -= xn * nx[i];
   const double len2_t = len2 - xn * xn;
   const double scale = (len2_t > 0.0) ? sqrt(len2 / len2_t) : 0.0;

@@ -386,17 +386,6 @@ double GranSubModNormalSinter::calculate_contact_radius()
 }
 
 /* ----------------------------------------------------------------------
-   eta = 1 / (pi r_p^2 rate): the rate 1 / (f_a tau_s) of the contact at its size
-   and temperature, as the sintering step of this step used it (before Pokluda's
-   factor of growing radii, a matter of geometry, not of the melt)
-------------------------------------------------------------------------- */
-
-double GranSubModNormalSinter::melt_viscosity() const
-{
-  return 1.0 / (MathConst::MY_PI * viscous_rp * viscous_rp * viscous_rate);
-}
-
-/* ----------------------------------------------------------------------
    friction limit from the repulsive part, as for DMT: |f_ep - f_a + 2 f_a|
 ------------------------------------------------------------------------- */
 
@@ -476,25 +465,4 @@ void GranSubModNormalSinter::cooled_history() const
 std::string GranSubModNormalSinter::rank_suffix(int me)
 {
   return (me == 0) ? std::string() : fmt::format(" (on MPI rank {})", me);
-}
-
-/* ----------------------------------------------------------------------
-   radius of the intersection circle of two spheres (exact lens geometry):
-   x^2 = delta (2 r1 - delta) (2 r2 - delta) (2 (r1 + r2) - delta) / (4 d^2),
-   d = r1 + r2 - delta; r2 = 0 is a flat wall: x^2 = delta (2 r1 - delta)
-------------------------------------------------------------------------- */
-
-double GranSubModNormalSinter::neck_radius(double r1, double r2, double delta)
-{
-  if (delta <= 0.0) return 0.0;
-  double x2;
-  if (r2 <= 0.0) {
-    x2 = delta * (2.0 * r1 - delta);
-  } else {
-    const double d = r1 + r2 - delta;
-    if (d <= fabs(r1 - r2)) return (r1 == r2) ? r1 : 0.0;    // one sphere inside the other
-    x2 =
-        delta * (2.0 * r1 - delta) * (2.0 * r2 - delta) * (2.0 * (r1 + r2) - delta) / (4.0 * d * d);
-  }
-  return (x2 > 0.0) ? sqrt(x2) : 0.0;
 }

@@ -21,6 +21,7 @@ GranSubModStyle(sinter,GranSubModNormalSinter,NORMAL);
 #define GRAN_SUB_MOD_NORMAL_SINTER_H
 
 #include "gran_sub_mod_normal.h"
+#include "math_const.h"
 
 #include <cmath>
 #include <functional>
@@ -60,8 +61,12 @@ namespace Granular_NS {
     // implies, eta = f_a tau_s / (pi r_p^2) at its size and temperature (Frenkel:
     // tau_s = 2 eta r / (3 gamma), JKR: f_a = 3 pi gamma R_eff); infinite below the
     // temperature where the law stops. Only for has_viscous_law(), and after a step
-    // that updated the history (the sintering step sets it).
-    double melt_viscosity() const;
+    // that updated the history (the sintering step sets it: 1 / (f_a tau_s) before
+    // Pokluda's factor of growing radii, a matter of geometry, not of the melt).
+    double melt_viscosity() const
+    {
+      return 1.0 / (MathConst::MY_PI * viscous_rp * viscous_rp * viscous_rate);
+    }
     virtual bool has_viscous_law() const { return tau_s > 0.0 && n == 1.0; }
 
    protected:
@@ -152,6 +157,29 @@ namespace Granular_NS {
     // " (on MPI rank N)" for a warning met on another rank than 0
     static std::string rank_suffix(int me);
   };
+
+/* ----------------------------------------------------------------------
+   radius of the intersection circle of two spheres (exact lens geometry):
+   x^2 = delta (2 r1 - delta) (2 r2 - delta) (2 (r1 + r2) - delta) / (4 d^2),
+   d = r1 + r2 - delta; r2 = 0 is a flat wall: x^2 = delta (2 r1 - delta).
+   Inline: it is the contact radius of every sinter contact that a sub-model
+   scaling with it asks for.
+------------------------------------------------------------------------- */
+
+inline double GranSubModNormalSinter::neck_radius(double r1, double r2, double delta)
+{
+  if (delta <= 0.0) return 0.0;
+  double x2;
+  if (r2 <= 0.0) {
+    x2 = delta * (2.0 * r1 - delta);
+  } else {
+    const double d = r1 + r2 - delta;
+    if (d <= fabs(r1 - r2)) return (r1 == r2) ? r1 : 0.0;    // one sphere inside the other
+    x2 =
+        delta * (2.0 * r1 - delta) * (2.0 * r2 - delta) * (2.0 * (r1 + r2) - delta) / (4.0 * d * d);
+  }
+  return (x2 > 0.0) ? sqrt(x2) : 0.0;
+}
 
 }    // namespace Granular_NS
 }    // namespace LAMMPS_NS

@@ -1516,6 +1516,31 @@ claims(
      lambda: 100 * vrc("PairGranular::compute") / vrc("Verlet::run")),
 )
 
+# the hot necks' tangential resistance against linear_history (bench/README.md)
+NVC = "bench/reference/neck_viscous_callgrind_17Dec26.csv"
+
+
+def nvc(quantity):
+    return bench(NVC, quantity)
+
+
+claims(
+    "bench/README.md",
+    ("the frozen\npacking of `in.force`, 200 evaluations, [[988.2]] M instructions against [[904.9]] M, a ratio\n"
+     "of [[1.092]] (goal ≤ 1.10). Of the [[83.3]] M more, the tangential model's Maxwell step is\n"
+     "[[36.9]] M ([[139.9]] M against linear_history's [[103.0]] M) and the neck radius that it asks of\n"
+     "the normal model (`calculate_contact_radius()`, which linear_history does not need)\n[[42.3]] M.",
+     lambda: nvc("viscous PairGranular::compute") / 1e6, lambda: nvc("sinter PairGranular::compute") / 1e6,
+     lambda: nvc("viscous PairGranular::compute") / nvc("sinter PairGranular::compute"),
+     lambda: (nvc("viscous PairGranular::compute") - nvc("sinter PairGranular::compute")) / 1e6,
+     lambda: (nvc("viscous GranSubModTangentialNeckViscous::calculate_forces")
+              - nvc("sinter GranSubModTangentialLinearHistory::calculate_forces")) / 1e6,
+     lambda: nvc("viscous GranSubModTangentialNeckViscous::calculate_forces") / 1e6,
+     lambda: nvc("sinter GranSubModTangentialLinearHistory::calculate_forces") / 1e6,
+     lambda: nvc("viscous GranSubModNormalSinter::calculate_contact_radius") / 1e6),
+)
+
+
 def main():
     docs, raw = {}, {}
     failures = 0
