@@ -42,6 +42,7 @@
 #include "force.h"
 #include "gran_sub_mod_normal_sinter.h"
 #include "group.h"
+#include "math_const.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -54,8 +55,6 @@
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
-
-static constexpr int MAX_CONTACTS = 64;
 
 /* ---------------------------------------------------------------------- */
 
@@ -99,8 +98,11 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix sinter/grow: keyword full needs the volume keyword (the volume rule)");
 
   scalar_flag = vector_flag = 1;
-  size_vector = volume_every ? 5 : 3;
-  extscalar = extvector = 0;
+  size_vector = 6;
+  extscalar = 0;
+  extvector = -1;    // [6], the conserved volume, is extensive
+  extlist = new int[size_vector];
+  for (int k = 0; k < size_vector; k++) extlist[k] = (k == 5) ? 1 : 0;
   global_freq = 1;
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -139,6 +141,7 @@ FixSinterGrow::~FixSinterGrow()
   if (volume_every && modify->get_fix_by_id(id_fraction)) modify->delete_fix(id_fraction);
   memory->destroy(xbuild);
   memory->destroy(rbuild);
+  delete[] extlist;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -219,6 +222,7 @@ void FixSinterGrow::grow_local()
     ncontact.resize(nmax);
     cdist.resize((size_t) nmax * MAX_CONTACTS);
     cradius.resize((size_t) nmax * MAX_CONTACTS);
+    cdir.resize((size_t) 3 * nmax * MAX_CONTACTS);
   }
 }
 
@@ -281,48 +285,6 @@ void FixSinterGrow::post_integrate()
   }
 }
 
-/* ----------------------------------------------------------------------
-   the root a of f(a) = a^3 - a0^3 - 1/4 sum h^2 (3 a - h), h the height of
-   each cap (V_cap = pi h^2 (3 a - h) / 3): pair contact at distance d with a
-   sphere of radius rj, cut by the plane of the intersection circle,
-   h = (rj^2 - (a - d)^2) / (2 d); plane at distance d: h = a - d.
-   f(a0) <= 0, and f increases in a: bracketed from a0 upwards, Newton from
-   the current radius a.
-------------------------------------------------------------------------- */
-
-SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int ncontacts,
-                                                 const double *d, const double *rj)
-{
-  const double a03 = a0 * a0 * a0;
-  // -f and -f': decreasing, as the root finder takes it
-  auto g = [&](double r, double &dg) {
-    double f = r * r * r - a03, df = 3.0 * r * r;
-    for (int k = 0; k < ncontacts; k++) {
-      double h, dh;
-      if (rj[k] < 0.0) {
-        h = r - d[k];
-        dh = 1.0;
-      } else {
-        h = (rj[k] * rj[k] - (r - d[k]) * (r - d[k])) / (2.0 * d[k]);
-        dh = (d[k] - r) / d[k];
-      }
-      if (h <= 0.0) continue;
-      f -= 0.25 * h * h * (3.0 * r - h);
-      df -= 0.25 * (2.0 * h * dh * (3.0 * r - h) + h * h * (3.0 - dh));
-    }
-    dg = -df;
-    return -f;
-  };
-  double dg;
-  if (g(a0, dg) <= 0.0) return {a0, true};    // no caps
-  double hi = (a > a0) ? a : a0, step = (a > a0) ? a - a0 : 1e-3 * a0;
-  for (int it = 0; it < SinterRoot::MAX_ITERATIONS && g(hi, dg) > 0.0; it++) {
-    hi += step;
-    step *= 2.0;
-  }
-  return SinterRoot::newton(g, a0, hi, (a > a0 && a < hi) ? a : hi);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void FixSinterGrow::pre_force(int)
@@ -339,7 +301,8 @@ void FixSinterGrow::pre_force(int)
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const int k = i * MAX_CONTACTS;
-    const auto root = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k]);
+    const auto root = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k],
+                                       &cdir[3 * k]);
     if (!root.converged && nroot_failed++ == 0)
       error->warning(FLERR,
                      "Fix sinter/grow: the radius of atom {} did not converge in {} iterations "
@@ -374,7 +337,8 @@ void FixSinterGrow::find_contacts()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   std::fill(ncontact.begin(), ncontact.begin() + nlocal, 0);
-  auto add = [&](int i, double r, double rj) {
+  // a contact of atom i at distance r, other radius rj, in the direction u * (dx, dy, dz)
+  auto add = [&](int i, double r, double rj, double u, double dx, double dy, double dz) {
     if (i >= nlocal || !(mask[i] & groupbit)) return;
     if (ncontact[i] == MAX_CONTACTS)
       error->one(FLERR, "Fix sinter/grow: atom {} has more than {} contacts", atom->tag[i],
@@ -382,6 +346,9 @@ void FixSinterGrow::find_contacts()
     const int k = i * MAX_CONTACTS + ncontact[i]++;
     cdist[k] = r;
     cradius[k] = rj;
+    cdir[3 * k] = u * dx;
+    cdir[3 * k + 1] = u * dy;
+    cdir[3 * k + 2] = u * dz;
   };
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -391,8 +358,8 @@ void FixSinterGrow::find_contacts()
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
       if (r >= radius[i] + radius[j] || r <= fabs(radius[i] - radius[j])) continue;
-      add(i, r, radius[j]);
-      add(j, r, radius[i]);
+      add(i, r, radius[j], -1.0 / r, dx, dy, dz);
+      add(j, r, radius[i], 1.0 / r, dx, dy, dz);
     }
   }
   for (auto *w : walls)
@@ -401,7 +368,7 @@ void FixSinterGrow::find_contacts()
       if (c[0] == 0.0) continue;
       const double dx = x[i][0] - c[4], dy = x[i][1] - c[5], dz = x[i][2] - c[6];
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
-      if (r < radius[i]) add(i, r, -1.0);
+      if (r < radius[i]) add(i, r, -1.0, -1.0 / r, dx, dy, dz);
     }
 }
 
@@ -423,7 +390,8 @@ void FixSinterGrow::unpack_forward_comm(int n, int first, double *buf)
 /* ----------------------------------------------------------------------
    scalar: mean a / a0 of the group; vector: [1] mean a / a0, [2] max a / a0,
    [3] neighbour rebuilds forced by growth; with the volume rule, of its last
-   check: [4] largest V0 / V_cell, [5] share of the group's atoms at >= 1
+   check (else 0): [4] largest V0 / V_cell, [5] share of the group's atoms at
+   >= 1; [6] the volume conserved, sum of 4/3 pi a0^3 (extensive)
 ------------------------------------------------------------------------- */
 
 double FixSinterGrow::compute_scalar()
@@ -439,6 +407,13 @@ double FixSinterGrow::compute_vector(int n)
   const double *radius = atom->radius;
   const double *a0 = store->vstore;
   const int *mask = atom->mask;
+  if (n == 5) {    // the volume the fix conserves: sum of 4/3 pi a0^3
+    double mine = 0.0, sum = 0.0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (mask[i] & groupbit) mine += a0[i] * a0[i] * a0[i];
+    MPI_Allreduce(&mine, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
+    return 4.0 / 3.0 * MathConst::MY_PI * sum;
+  }
   double local[3] = {0.0, 0.0, 0.0}, all[3];
   for (int i = 0; i < atom->nlocal; i++)
     if ((mask[i] & groupbit) && a0[i] > 0.0) {
@@ -457,5 +432,5 @@ double FixSinterGrow::compute_vector(int n)
 
 double FixSinterGrow::memory_usage()
 {
-  return (double) nmax * (4 + 2 * MAX_CONTACTS) * sizeof(double) + nmax * sizeof(int);
+  return (double) nmax * (4 + 5 * MAX_CONTACTS) * sizeof(double) + nmax * sizeof(int);
 }

@@ -30,7 +30,8 @@ namespace LAMMPS_NS {
 
 /* Radius growth at constant volume (doc/fix_sinter_grow.rst): each step the
    radius a of a particle is the root of
-     4/3 pi a^3 - sum of the caps its contacts cut off = 4/3 pi a0^3,
+     4/3 pi a^3 - sum of the caps its contacts cut off
+                + sum of the volumes that two caps share = 4/3 pi a0^3,
    a0 its radius when the fix was defined (kept in restart files); the caps of
    pair contacts are cut by the plane of the neck circle, those of wall contacts
    (fix wall/gran ... contacts) by the wall. Mass is unchanged. */
@@ -52,11 +53,20 @@ class FixSinterGrow : public Fix {
   double compute_vector(int) override;
   double memory_usage() override;
 
-  // the radius a >= a of the start with a^3 - a0^3 = sum of the caps / (4/3 pi) for
+  static constexpr int MAX_CONTACTS = 64;    // per atom
+
+  // the radius a >= a0 at which the sphere less the caps its contacts cut off, plus the
+  // volume each two caps share, has the volume 4/3 pi a0^3 (fix_sinter_grow_caps.cpp):
   // contacts at centre distances d[k] with spheres of radii rj[k] (rj < 0: a plane at
-  // distance d[k]); used by the fix and the tests
+  // distance d[k]) in the directions dir[3k..3k+2] (unit vectors; nullptr: caps alone)
   static SinterRoot::Root conserved_radius(double a0, double a, int ncontacts, const double *d,
-                                           const double *rj);
+                                           const double *rj, const double *dir);
+  // the part of a ball of radius a beyond two planes n1.x = p1 and n2.x = p2 (|p| < a,
+  // n1.n2 = cos_angle), with its derivatives in a (planes fixed), p1 and p2
+  struct DoubleCap {
+    double volume, d_a, d_p1, d_p2;
+  };
+  static DoubleCap double_cap(double a, double p1, double p2, double cos_angle);
 
   // the volume rule (keyword volume N, fix_sinter_grow_volume.cpp): of each atom, owned
   // and ghost, V0 / V_cell in the radical Voronoi tessellation of the last check (every
@@ -73,6 +83,7 @@ class FixSinterGrow : public Fix {
   double **xbuild, *rbuild;              // positions and radii at the last build
   std::vector<int> ncontact;             // contacts of each owned atom
   std::vector<double> cdist, cradius;    // their distances and other radii (-1: wall)
+  std::vector<double> cdir;              // and the unit vectors to them
   int nmax;
   bigint nforced;         // rebuilds forced by growth
   bigint natoms0;         // atoms when the fix was defined

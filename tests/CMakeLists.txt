@@ -25,8 +25,10 @@ add_test(NAME combined COMMAND test_combined)
 add_test(NAME neck_volume COMMAND test_neck_volume)
 add_test(NAME volume_rule COMMAND test_volume_rule WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME neck_viscous COMMAND test_neck_viscous WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-# the root finder is a header of the package alone
+# the root finder is a header of the package alone; the shared cap volume a static
+# member of fix sinter/grow
 target_include_directories(test_family PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(test_neck_volume PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_test(NAME family COMMAND test_family WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME indenter COMMAND test_indenter)
 add_test(NAME lammps_integration COMMAND test_lammps_integration

@@ -8,11 +8,19 @@
 // - a sintered packing whose radii grow at constant volume (fix sinter/grow): its
 //   material volume is the sum of 4/3 pi a0^3, an independent check of the two (the
 //   fix cuts its caps by the plane of the neck circle, the compute sums lenses).
+// - the part of a ball beyond two planes, which two caps of a growing particle share
+//   (fix sinter/grow adds it back): the closed forms of a wedge, of half a cap and of
+//   parallel planes, its derivatives against central differences, and a sphere grown
+//   in a cube of six walls past the cube's edges against the volume of the sphere
+//   within the cube (an integral of the disk within the square);
+// - three mutually overlapping spheres held in place whose caps overlap: their radii
+//   keep the volume with the shared part added back, and not without it.
 // The 2-rank and periodic-image cases are in test_parallel.cpp.
 
 #include "lammps_fixture.h"
 
 #include "compute.h"
+#include "fix_sinter_grow.h"
 #include "modify.h"
 
 #include <gtest/gtest.h>
@@ -42,6 +50,34 @@ std::vector<std::string> material_volume(const std::string &wall)
           "compute vsum all reduce sum v_vol v_wall_cap",
           "variable material equal c_vsum[1]-c_neck[6]-c_vsum[2]",
           "thermo_style custom step c_neck[*] c_vsum[*]"};
+}
+
+// the volume of the ball of radius a centred in the cube [-1, 1]^3, for sqrt 2 < a <
+// sqrt 3 (past the edges, not the corners): the integral over z of the area of the
+// disk of radius rho = sqrt(a^2 - z^2) within the square, the whole square where rho
+// >= sqrt 2, else the disk less its four segments beyond the sides (8-point
+// Gauss-Legendre on 400 pieces)
+double ball_in_cube(double a)
+{
+  static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                              0.9602898564975363},
+                      w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                              0.1012285362903763};
+  auto area = [a](double z) {
+    const double r2 = a * a - z * z, r = sqrt(r2);
+    if (r2 >= 2.0) return 4.0;
+    return M_PI * r2 - 4.0 * (r2 * acos(1.0 / r) - sqrt(r2 - 1.0));
+  };
+  const double zk = sqrt(a * a - 2.0);    // the disk fills the square for |z| < zk
+  const int pieces = 400;
+  double v = 2.0 * zk * 4.0;
+  for (int p = 0; p < pieces; p++) {
+    const double lo = zk + (1.0 - zk) * p / pieces, hi = zk + (1.0 - zk) * (p + 1) / pieces;
+    const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    for (int q = 0; q < 4; q++)
+      v += 2.0 * half * w[q] * (area(mid - half * x[q]) + area(mid + half * x[q]));
+  }
+  return v;
 }
 
 // two spheres (radii r1, r2, centre distance d along x) in a closed box, evaluated
@@ -153,6 +189,7 @@ TEST(NeckVolume, GrowingPackingKeepsItsMaterialVolume)
   report("growing packing: lens volume / sum of 4/3 pi a0^3", eval(lmp, "c_neck[6]") / v0);
   report("growing packing: wall caps / sum of 4/3 pi a0^3", eval(lmp, "c_vsum[2]") / v0);
   EXPECT_GT(eval(lmp, "f_grow[2]"), 1.005);
+  EXPECT_NEAR(eval(lmp, "f_grow[6]"), v0, 1e-14 * v0);    // the fix's conserved volume
   EXPECT_GT(eval(lmp, "c_vsum[2]"), 0.0);    // the wall cuts caps
   EXPECT_GT(spheres, 0.01);                  // whole spheres count the overlaps twice
   EXPECT_LT(sinters, 1e-3 * spheres);
@@ -160,5 +197,127 @@ TEST(NeckVolume, GrowingPackingKeepsItsMaterialVolume)
   const double held = std::fabs(eval(lmp, "v_material") / v0 - 1.0);
   report("growing packing: |material volume / sum of 4/3 pi a0^3 - 1|, positions held", held);
   EXPECT_LT(held, 1e-13);
+  delete lmp;
+}
+
+using LAMMPS_NS::FixSinterGrow;
+
+// the part of a ball beyond two planes: closed forms and derivatives
+TEST(SharedCaps, ClosedFormsAndDerivatives)
+{
+  const double ball = 4.0 / 3.0 * M_PI;
+  double worst = 0.0;
+  auto check = [&](double got, double expected) {
+    worst = std::max(worst, std::fabs(got - expected));
+    EXPECT_NEAR(got, expected, 1e-14);
+  };
+  // both planes through the centre: the wedge of dihedral angle pi - angle
+  for (double angle : {0.3, 1.0, M_PI / 2, 2.5})
+    check(FixSinterGrow::double_cap(1.0, 0.0, 0.0, cos(angle)).volume,
+          ball * (M_PI - angle) / (2.0 * M_PI));
+  // one through the centre, normal to the other: half of the other's cap
+  for (double p : {0.1, 0.4, 0.8}) {
+    check(FixSinterGrow::double_cap(1.0, 0.0, p, 0.0).volume, cap_volume(1.0, 1.0 - p) / 2);
+    check(FixSinterGrow::double_cap(1.0, p, 0.0, 0.0).volume, cap_volume(1.0, 1.0 - p) / 2);
+  }
+  // parallel: the smaller cap; opposite, the slab -0.3 < x < 0.2; caps apart on the sphere
+  check(FixSinterGrow::double_cap(1.0, 0.3, 0.6, 1.0).volume, cap_volume(1.0, 0.4));
+  check(FixSinterGrow::double_cap(1.0, -0.3, -0.2, -1.0).volume,
+        cap_volume(1.0, 1.3) - cap_volume(1.0, 0.8));
+  EXPECT_EQ(FixSinterGrow::double_cap(1.0, 0.5, 0.5, cos(2.2)).volume, 0.0);    // 126 > 2 x 60 deg
+  EXPECT_GT(FixSinterGrow::double_cap(1.0, 0.5, 0.5, cos(2.0)).volume, 0.0);    // 115 deg
+  report("shared caps: max deviation from the closed forms (ball of radius 1)", worst);
+
+  // derivatives: d/da at fixed planes, d/dp1, d/dp2, against central differences
+  struct Case {
+    double a, p1, p2, cos_angle;
+  };
+  double dworst = 0.0;
+  const double e = 1e-6;
+  for (const Case &c : {Case{1.0, 0.3, 0.5, 0.4}, Case{1.2, -0.2, 0.7, -0.1}, Case{0.9, 0.6, 0.1, 0.8},
+                        Case{1.0, -0.4, -0.1, 0.6}, Case{1.1, 0.85, 0.2, 0.3}}) {
+    auto vol = [&](double a, double p1, double p2) {
+      return FixSinterGrow::double_cap(a, p1, p2, c.cos_angle).volume;
+    };
+    const auto w = FixSinterGrow::double_cap(c.a, c.p1, c.p2, c.cos_angle);
+    EXPECT_GT(w.volume, 0.0);
+    const double fd[3] = {(vol(c.a + e, c.p1, c.p2) - vol(c.a - e, c.p1, c.p2)) / (2 * e),
+                          (vol(c.a, c.p1 + e, c.p2) - vol(c.a, c.p1 - e, c.p2)) / (2 * e),
+                          (vol(c.a, c.p1, c.p2 + e) - vol(c.a, c.p1, c.p2 - e)) / (2 * e)};
+    const double got[3] = {w.d_a, w.d_p1, w.d_p2};
+    for (int k = 0; k < 3; k++) {
+      dworst = std::max(dworst, std::fabs(got[k] - fd[k]));
+      EXPECT_NEAR(got[k], fd[k], 1e-8) << c.a << " " << c.p1 << " " << c.p2 << " " << k;
+    }
+  }
+  report("shared caps: max deviation of the derivatives from central differences", dworst);
+}
+
+// a sphere in a cube of six walls at distance 1, grown past the edges: the radius that
+// keeps its volume is that of the ball within the cube. With the caps alone (the twelve
+// edges' shared volumes removed twice) there is none: their volume 4/3 pi a^3 - 6 caps
+// peaks at a = sqrt 3, below these volumes
+TEST(SharedCaps, SphereInACubeOfWalls)
+{
+  const double d[6] = {1, 1, 1, 1, 1, 1}, rj[6] = {-1, -1, -1, -1, -1, -1};
+  const double dir[18] = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
+  const double r3 = sqrt(3.0), caps_peak = 4.0 / 3.0 * M_PI * r3 * r3 * r3 - 6.0 * cap_volume(r3, r3 - 1.0);
+  report("sphere in a cube: the largest volume of the caps alone", caps_peak);
+  double worst = 0.0;
+  for (double a : {1.45, 1.55, 1.7}) {
+    const double a0 = cbrt(ball_in_cube(a) / (4.0 / 3.0 * M_PI));
+    // the closed form of the volume against the integral
+    const double edges = FixSinterGrow::double_cap(a, 1.0, 1.0, 0.0).volume;
+    const double closed = 4.0 / 3.0 * M_PI * a * a * a - 6.0 * cap_volume(a, a - 1.0) + 12.0 * edges;
+    EXPECT_NEAR(closed, ball_in_cube(a), 1e-12) << a;
+    const auto root = FixSinterGrow::conserved_radius(a0, a0, 6, d, rj, dir);
+    ASSERT_TRUE(root.converged);
+    // the volume at the root (the radius itself is as good as the volume over the
+    // sphere's area left in the cube, 0.022 at a = 1.7)
+    const double v0 = ball_in_cube(a);
+    worst = std::max(worst, std::fabs(ball_in_cube(root.x) / v0 - 1.0));
+    EXPECT_NEAR(ball_in_cube(root.x), v0, 1e-14 * v0) << a;
+    EXPECT_NEAR(root.x, a, 1e-12 * a) << a;
+    EXPECT_LT(caps_peak, v0) << a;
+  }
+  report("sphere in a cube: max relative deviation of the ball within the cube at the radius "
+         "from the volume",
+         worst);
+}
+
+// three equal spheres (a0 = 1) on an equilateral triangle of side 1.4, held in place:
+// each one's two caps (half-angle acos(0.7 / a) > 30 deg) overlap, and the radii settle
+// where 4/3 pi a^3 - 2 caps + the shared part = 4/3 pi
+TEST(SharedCaps, ThreeOverlappingSpheresKeepTheirVolume)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
+  const double s = 1.4;
+  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(s) + " 0 0",
+             "create_atoms 1 single " + num(s / 2) + " " + num(s * sqrt(3.0) / 2) + " 0",
+             "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
+             "pair_coeff * * sinter/combined 100 5 1000 50 0.3 1 1 20 1 30 3 1 damping velocity "
+             "tangential linear_history 40 0.5 0.5",
+             "neighbor 1.0 bin", "timestep 0.005", "fix grow all sinter/grow", "run 300 post no"});
+  const auto r = gather(lmp, "radius", 1);
+  const double cos60 = 0.5, p = s / 2;
+  double worst = 0.0;
+  for (double a : r) {
+    const double v = 4.0 / 3.0 * M_PI * a * a * a - 2.0 * cap_volume(a, a - p) +
+        FixSinterGrow::double_cap(a, p, p, cos60).volume;
+    worst = std::max(worst, std::fabs(v / (4.0 / 3.0 * M_PI) - 1.0));
+  }
+  // the radius from the caps alone
+  double lo = 1.0, hi = 2.0;
+  for (int it = 0; it < 200; it++) {
+    const double a = 0.5 * (lo + hi);
+    (4.0 / 3.0 * M_PI * a * a * a - 2.0 * cap_volume(a, a - p) < 4.0 / 3.0 * M_PI ? lo : hi) = a;
+  }
+  report("three spheres: radius a/a0", r[0]);
+  report("three spheres: max relative volume error with the shared part", worst);
+  report("three spheres: radius from the caps alone", lo);
+  EXPECT_GT(FixSinterGrow::double_cap(r[0], p, p, cos60).volume, 1e-3);
+  EXPECT_LT(worst, 1e-14);
+  EXPECT_GT(lo - r[0], 1e-3);
   delete lmp;
 }
