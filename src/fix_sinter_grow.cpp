@@ -62,7 +62,7 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr), nmax(0),
     nforced(0), natoms0(0), nroot_failed(0), volume_every(0), full_fraction(1.0), fraction(nullptr),
     comm_fraction(0), fraction_max(0.0), full_share(0.0), checked(0), full_given(0),
-    ncells_empty(0)
+    ncells_empty(0), shared(1)
 {
   Granular_NS::GranSubModNormalSinter::cite(lmp);
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -87,11 +87,17 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
       full_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       full_given = 1;
       if (!(full_fraction > 0.0 && full_fraction <= 1.0))
-        error->all(FLERR, "Fix sinter/grow full {}: the solid fraction of a full particle must be in (0,1]",
-                   arg[iarg + 1]);
+        error->all(
+            FLERR,
+            "Fix sinter/grow full {}: the solid fraction of a full particle must be in (0,1]",
+            arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "shared") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sinter/grow shared", error);
+      shared = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else
-      error->all(FLERR, "Unknown fix sinter/grow keyword {}: expected wall, volume or full",
+      error->all(FLERR, "Unknown fix sinter/grow keyword {}: expected wall, volume, full or shared",
                  arg[iarg]);
   }
   if (full_given && !volume_every)
@@ -302,7 +308,7 @@ void FixSinterGrow::pre_force(int)
     if (!(mask[i] & groupbit)) continue;
     const int k = i * MAX_CONTACTS;
     const auto root = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k],
-                                       &cdir[3 * k]);
+                                       shared ? &cdir[3 * k] : nullptr);
     if (!root.converged && nroot_failed++ == 0)
       error->warning(FLERR,
                      "Fix sinter/grow: the radius of atom {} did not converge in {} iterations "

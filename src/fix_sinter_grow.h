@@ -92,8 +92,8 @@ class FixSinterGrow : public Fix {
   void record_build();
   void find_contacts();
 
-  int volume_every;                   // steps between the volume rule's checks (0: no rule)
-  double full_fraction;               // V0 / V_cell of a full atom (keyword full, default 1)
+  int volume_every;        // steps between the volume rule's checks (0: no rule)
+  double full_fraction;    // V0 / V_cell of a full atom (keyword full, default 1)
   std::string id_fraction;
   class FixStoreAtom *fraction;       // V0 / V_cell per atom (ghosts too)
   std::vector<double> cell_volume;    // of the owned atoms, at the last check
@@ -103,6 +103,7 @@ class FixSinterGrow : public Fix {
   int checked;                        // fractions known (a check or a restart file)
   int full_given;                     // keyword full given
   bigint ncells_empty;                // atoms without a cell, summed over checks
+  int shared;                         // the volume two caps share added back (keyword shared)
   void add_volume_rule();
   void init_volume_rule();
   void compute_cells();

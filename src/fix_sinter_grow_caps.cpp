@@ -50,7 +50,8 @@ double arc_overlap(double a1, double a2, double c)
   auto overlap = [](double lo1, double hi1, double lo2, double hi2) {
     return std::max(0.0, std::min(hi1, hi2) - std::max(lo1, lo2));
   };
-  return overlap(-a1, a1, c - a2, c + a2) + overlap(-a1, a1, c - a2 - 2.0 * MY_PI, c + a2 - 2.0 * MY_PI);
+  return overlap(-a1, a1, c - a2, c + a2) +
+      overlap(-a1, a1, c - a2 - 2.0 * MY_PI, c + a2 - 2.0 * MY_PI);
 }
 
 /* ----------------------------------------------------------------------
@@ -190,7 +191,8 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
       const double cos_jk = nj[0] * nk[0] + nj[1] * nk[1] + nj[2] * nk[2];
       bool meet = true;
       if (rj[j] >= 0.0 && rj[k] >= 0.0)
-        meet = d[j] * d[j] + d[k] * d[k] - 2.0 * d[j] * d[k] * cos_jk < (rj[j] + rj[k]) * (rj[j] + rj[k]);
+        meet = d[j] * d[j] + d[k] * d[k] - 2.0 * d[j] * d[k] * cos_jk <
+            (rj[j] + rj[k]) * (rj[j] + rj[k]);
       else if (rj[j] >= 0.0)
         meet = d[j] * cos_jk + rj[j] > d[k];
       else if (rj[k] >= 0.0)

@@ -158,7 +158,7 @@ namespace Granular_NS {
     static std::string rank_suffix(int me);
   };
 
-/* ----------------------------------------------------------------------
+  /* ----------------------------------------------------------------------
    radius of the intersection circle of two spheres (exact lens geometry):
    x^2 = delta (2 r1 - delta) (2 r2 - delta) (2 (r1 + r2) - delta) / (4 d^2),
    d = r1 + r2 - delta; r2 = 0 is a flat wall: x^2 = delta (2 r1 - delta).
@@ -166,20 +166,20 @@ namespace Granular_NS {
    scaling with it asks for.
 ------------------------------------------------------------------------- */
 
-inline double GranSubModNormalSinter::neck_radius(double r1, double r2, double delta)
-{
-  if (delta <= 0.0) return 0.0;
-  double x2;
-  if (r2 <= 0.0) {
-    x2 = delta * (2.0 * r1 - delta);
-  } else {
-    const double d = r1 + r2 - delta;
-    if (d <= fabs(r1 - r2)) return (r1 == r2) ? r1 : 0.0;    // one sphere inside the other
-    x2 =
-        delta * (2.0 * r1 - delta) * (2.0 * r2 - delta) * (2.0 * (r1 + r2) - delta) / (4.0 * d * d);
+  inline double GranSubModNormalSinter::neck_radius(double r1, double r2, double delta)
+  {
+    if (delta <= 0.0) return 0.0;
+    double x2;
+    if (r2 <= 0.0) {
+      x2 = delta * (2.0 * r1 - delta);
+    } else {
+      const double d = r1 + r2 - delta;
+      if (d <= fabs(r1 - r2)) return (r1 == r2) ? r1 : 0.0;    // one sphere inside the other
+      x2 = delta * (2.0 * r1 - delta) * (2.0 * r2 - delta) * (2.0 * (r1 + r2) - delta) /
+          (4.0 * d * d);
+    }
+    return (x2 > 0.0) ? sqrt(x2) : 0.0;
   }
-  return (x2 > 0.0) ? sqrt(x2) : 0.0;
-}
 
 }    // namespace Granular_NS
 }    // namespace LAMMPS_NS

@@ -35,15 +35,16 @@ std::string combined(const std::string &tau_s, double n, const std::string &tau_
                      int growth, double eta = ETA, const std::string &name = "sinter/combined",
                      const std::string &wlf = "")
 {
-  return name + " " + num(K1) + " " + num(eta) + " " + num(KCRIT) + " " + num(KC) + " " +
-      num(PHI) + " 1 " + num(FA) + " " + tau_s + " " + num(n) + wlf + " " + tau_a + " " +
-      num(n_a) + " " + std::to_string(growth) + " damping velocity tangential linear_nohistory 0 0";
+  return name + " " + num(K1) + " " + num(eta) + " " + num(KCRIT) + " " + num(KC) + " " + num(PHI) +
+      " 1 " + num(FA) + " " + tau_s + " " + num(n) + wlf + " " + tau_a + " " + num(n_a) + " " +
+      std::to_string(growth) + " damping velocity tangential linear_nohistory 0 0";
 }
 
 std::string sinter(const std::string &tau_s, double n)
 {
   return "sinter " + num(K1) + " " + num(ETA) + " " + num(KCRIT) + " " + num(KC) + " " + num(PHI) +
-      " 1 " + num(FA) + " " + tau_s + " " + num(n) + " damping velocity tangential linear_nohistory 0 0";
+      " 1 " + num(FA) + " " + tau_s + " " + num(n) +
+      " damping velocity tangential linear_nohistory 0 0";
 }
 
 struct Sample {
@@ -71,7 +72,9 @@ double quadrature_time(double x, double tau_s, double tau_a, double n_a)
 {
   const int N = 20000;
   const double U = pow(x, n_a), h = U / N;
-  auto f = [&](double u) { return 1.0 / (n_a * pow(u, 1.0 - 1.0 / n_a) / tau_s + 1.0 / tau_a); };
+  auto f = [&](double u) {
+    return 1.0 / (n_a * pow(u, 1.0 - 1.0 / n_a) / tau_s + 1.0 / tau_a);
+  };
   double s = f(0.0) + f(U);
   for (int i = 1; i < N; i++) s += (i % 2 ? 4.0 : 2.0) * f(i * h);
   return s * h / 3.0;
@@ -102,7 +105,8 @@ double pokluda_theta(double t, double tau)
   auto rate = [tau](double s) {    // d(theta^2)/dt
     if (s <= 0.0) return 1.0 / tau;
     const double th = sqrt(s), c = cos(th), sn = sin(th);
-    return 2.0 * th * pow(2.0, -5.0 / 3.0) * c * sn * cbrt(2.0 - c) / (tau * (1.0 - c) * cbrt(1.0 + c));
+    return 2.0 * th * pow(2.0, -5.0 / 3.0) * c * sn * cbrt(2.0 - c) /
+        (tau * (1.0 - c) * cbrt(1.0 + c));
   };
   const int N = 4000;
   const double h = t / N;
@@ -187,8 +191,9 @@ TEST(Combined, LimitsAreTheSinterLaws)
 TEST(Combined, WlfShiftsBothLaws)
 {
   const double aT = pow(10.0, -4.0 * 10.0 / (60.0 + 10.0));
-  const auto a = pair_run(combined("4000", 1, "30000", 3, 0, ETA, "sinter/wlf/combined", " 400 4 60"),
-                          300.0, 3, false, "410");
+  const auto a =
+      pair_run(combined("4000", 1, "30000", 3, 0, ETA, "sinter/wlf/combined", " 400 4 60"), 300.0,
+               3, false, "410");
   const auto b = pair_run(combined(num(4000 * aT), 1, num(30000 * aT), 3, 0), 300.0, 3);
   double dmax = 0.0;
   for (size_t i = 0; i < a.size(); i++) dmax = std::max(dmax, std::fabs(a[i].dp / b[i].dp - 1));
@@ -203,9 +208,9 @@ TEST(Combined, WlfShiftsBothLaws)
 std::string size_combined(const std::string &name, double fa, double tau_s, const std::string &mid,
                           double tau_a, double n_a)
 {
-  return name + " " + num(K1) + " " + num(ETA) + " " + num(KCRIT) + " " + num(KC) + " " +
-      num(PHI) + " 1 " + num(fa) + " " + num(tau_s) + " 1" + mid + " " + num(tau_a) + " " +
-      num(n_a) + " 0 damping velocity tangential linear_nohistory 0 0";
+  return name + " " + num(K1) + " " + num(ETA) + " " + num(KCRIT) + " " + num(KC) + " " + num(PHI) +
+      " 1 " + num(fa) + " " + num(tau_s) + " 1" + mid + " " + num(tau_a) + " " + num(n_a) +
+      " 0 damping velocity tangential linear_nohistory 0 0";
 }
 
 // the /size forms are the fixed forms given the coefficients of the contact's r_p
@@ -222,8 +227,8 @@ TEST(CombinedSize, EqualsCombinedWithTheContactsCoefficients)
         const std::string fixed = wlf ? "sinter/wlf/combined" : "sinter/combined";
         const double d0 = r1 + r2 - FA * s / K1;
         const std::string mid = w + " " + num(r_ref);
-        const auto a =
-            free_pair_run(r1, r2, d0, size_combined(sized, FA, tau_s, mid, tau_a, n_a), 300.0, 3, temp);
+        const auto a = free_pair_run(r1, r2, d0, size_combined(sized, FA, tau_s, mid, tau_a, n_a),
+                                     300.0, 3, temp);
         const auto b = free_pair_run(
             r1, r2, d0,
             size_combined(fixed, FA * s, tau_s * s, w, tau_a * pow(s, 2.0 * n_a / 3.0), n_a), 300.0,
@@ -236,8 +241,8 @@ TEST(CombinedSize, EqualsCombinedWithTheContactsCoefficients)
         }
         char rp_text[16];
         snprintf(rp_text, sizeof(rp_text), "%.3g", s);
-        report(sized + ", r_p/r_ref = " + rp_text + ", n_a = " + num(n_a) +
-                   " vs " + fixed + " with tau_a (r_p/r_ref)^(2 n_a/3): delta_p",
+        report(sized + ", r_p/r_ref = " + rp_text + ", n_a = " + num(n_a) + " vs " + fixed +
+                   " with tau_a (r_p/r_ref)^(2 n_a/3): delta_p",
                dmax);
         EXPECT_LT(dmax, 1e-10);
         EXPECT_GT(a.back().dp, 0.0);
@@ -302,8 +307,8 @@ TEST(Grow, TwoSpheresFollowModifiedFrenkel)
     int growth;
     bool grow;
   };
-  for (const Case &c : {Case{"growth + Pokluda rate", 1, true}, Case{"growth, Frenkel rate", 0, true},
-                        Case{"no growth", 0, false}}) {
+  for (const Case &c : {Case{"growth + Pokluda rate", 1, true},
+                        Case{"growth, Frenkel rate", 0, true}, Case{"no growth", 0, false}}) {
     const auto runs = pair_run(combined(num(tau), 1, "NULL", 3, c.growth, 0.3), t_end, 30, c.grow);
     double worst = 0.0, worst_a = 0.0;
     for (const auto &s : runs) {
@@ -400,13 +405,14 @@ TEST(Grow, WallContactIsTheMirrorPair)
   const auto pair = pair_run(combined(num(tau), 1, "30000", 3, 1), 1000.0, 4, true);
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-4 4 -4 4 -4 4"));
-  cmds(lmp, {"create_atoms 1 single 0 0 " + num(-3 + 1.0 - 0.5 * FA / K1),
-             "set group all diameter 2.0", "set group all density 1.0", "velocity all set 0 0 0",
-             "pair_style granular", "pair_coeff * * " + combined(num(tau), 1, "30000", 3, 1),
-             "fix w all wall/gran granular " + combined(num(tau), 1, "30000", 3, 1, 2 * ETA) +
-                 " zplane -3 NULL contacts",
-             "fix grow all sinter/grow wall w", "neighbor 0.5 bin", "fix 1 all nve/sphere",
-             "timestep " + num(DT), "thermo_style custom step f_grow", "thermo 1000000000"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 " + num(-3 + 1.0 - 0.5 * FA / K1), "set group all diameter 2.0",
+        "set group all density 1.0", "velocity all set 0 0 0", "pair_style granular",
+        "pair_coeff * * " + combined(num(tau), 1, "30000", 3, 1),
+        "fix w all wall/gran granular " + combined(num(tau), 1, "30000", 3, 1, 2 * ETA) +
+            " zplane -3 NULL contacts",
+        "fix grow all sinter/grow wall w", "neighbor 0.5 bin", "fix 1 all nve/sphere",
+        "timestep " + num(DT), "thermo_style custom step f_grow", "thermo 1000000000"});
   double worst = 0.0;
   for (const auto &s : pair) {
     cmd(lmp, "run " + std::to_string(std::lround(250.0 / DT)) + " post no");
@@ -465,14 +471,13 @@ TEST(Grow, NeighbourListsFollowTheGrowth)
 {
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-3 8 -3 3 -3 3"));
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.6 0 0",
-             "create_atoms 1 single 4.105 0 0", "set group all diameter 2.0",
-             "set atom 3 diameter 3.0", "set group all density 1.0", "pair_style granular",
-             "pair_coeff * * " + sinter("NULL", 1), "neighbor 0.004 bin",
-             "neigh_modify every 1 delay 0 check yes", "fix grow all sinter/grow",
-             "compute pl all pair/local dist", "compute np all reduce sum c_pl inputs local",
-             "timestep " + num(DT),
-             "thermo_style custom step f_grow[3] c_np", "thermo 1"});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.6 0 0",
+        "create_atoms 1 single 4.105 0 0", "set group all diameter 2.0", "set atom 3 diameter 3.0",
+        "set group all density 1.0", "pair_style granular", "pair_coeff * * " + sinter("NULL", 1),
+        "neighbor 0.004 bin", "neigh_modify every 1 delay 0 check yes", "fix grow all sinter/grow",
+        "compute pl all pair/local dist", "compute np all reduce sum c_pl inputs local",
+        "timestep " + num(DT), "thermo_style custom step f_grow[3] c_np", "thermo 1"});
   cmd(lmp, "run 6 post no");    // one run: its setup's build is the only unforced one
   const auto r = gather(lmp, "radius", 1);
   const double forced = eval(lmp, "f_grow[3]");
@@ -517,8 +522,8 @@ TEST(Grow, BadInputIsAnError)
   };
   const std::string law = combined("100", 1, "NULL", 3, 1);
   const std::vector<std::string> ok = {"create_atoms 1 single 0 0 0", "set group all diameter 2",
-                                       "set group all density 1", "pair_style granular",
-                                       "pair_coeff * * " + law, "fix 1 all nve/sphere"};
+                                       "set group all density 1",     "pair_style granular",
+                                       "pair_coeff * * " + law,       "fix 1 all nve/sphere"};
   auto with = [&](std::vector<std::string> extra) {
     auto v = ok;
     v.insert(v.end(), extra.begin(), extra.end());
@@ -527,17 +532,22 @@ TEST(Grow, BadInputIsAnError)
   for (const Bad &b : {
            Bad{ok, "fix g all sinter/grow speed 2", "Unknown fix sinter/grow keyword speed"},
            Bad{ok, "fix g all sinter/grow wall", "fix sinter/grow wall"},
-           Bad{with({"fix g all sinter/grow wall nowall"}), "run 1", "wall fix ID nowall does not exist"},
-           Bad{with({"fix g all sinter/grow wall 1"}), "run 1", "fix 1 is a nve/sphere, not a fix wall/gran"},
+           Bad{ok, "fix g all sinter/grow shared maybe", "Expected boolean parameter"},
+           Bad{ok, "fix g all sinter/grow shared", "fix sinter/grow shared"},
+           Bad{with({"fix g all sinter/grow wall nowall"}), "run 1",
+               "wall fix ID nowall does not exist"},
+           Bad{with({"fix g all sinter/grow wall 1"}), "run 1",
+               "fix 1 is a nve/sphere, not a fix wall/gran"},
            Bad{with({"fix w all wall/gran granular " + law + " zplane -2.9 NULL",
                      "fix g all sinter/grow wall w"}),
                "run 1", "must have the contacts keyword"},
            Bad{with({"fix g all sinter/grow", "create_atoms 1 single 2 0 0"}), "run 1",
                "define it after the atoms are created"},
-           Bad{{"create_atoms 1 single 0 0 0", "set group all diameter 2", "set group all density 1",
-                "pair_style granular", "pair_coeff * * " + law, "fix g all sinter/grow",
-                "pair_style zero 3", "pair_coeff * *"},
-               "run 1", "requires pair_style granular"},
+           Bad{{"create_atoms 1 single 0 0 0", "set group all diameter 2",
+                "set group all density 1", "pair_style granular", "pair_coeff * * " + law,
+                "fix g all sinter/grow", "pair_style zero 3", "pair_coeff * *"},
+               "run 1",
+               "requires pair_style granular"},
        }) {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-3 3 -3 3 -3 3"));
@@ -548,7 +558,8 @@ TEST(Grow, BadInputIsAnError)
   }
   // no radius: atom_style atomic
   auto *lmp = open_lammps();
-  cmds(lmp, {"units si", "atom_style atomic", "region box block -3 3 -3 3 -3 3", "create_box 1 box"});
+  cmds(lmp,
+       {"units si", "atom_style atomic", "region box block -3 3 -3 3 -3 3", "create_box 1 box"});
   const std::string err = error_of(lmp, "fix g all sinter/grow");
   EXPECT_NE(err.find("requires atom attributes radius and rmass"), std::string::npos) << err;
   delete lmp;
@@ -559,10 +570,11 @@ TEST(Grow, GrowthBeyondTheCutoffIsAnError)
 {
   auto *lmp = open_lammps();
   cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
-             "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
-             "pair_coeff * * " + combined("2", 1, "NULL", 3, 1), "neighbor 0.001 bin",
-             "fix 1 all nve/sphere", "fix grow all sinter/grow", "timestep " + num(DT)});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.9 0 0",
+        "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
+        "pair_coeff * * " + combined("2", 1, "NULL", 3, 1), "neighbor 0.001 bin",
+        "fix 1 all nve/sphere", "fix grow all sinter/grow", "timestep " + num(DT)});
   const std::string err = error_of(lmp, "run 20000");
   EXPECT_NE(err.find("beyond half the neighbour cutoff"), std::string::npos) << err;
   delete lmp;

@@ -190,8 +190,8 @@ TEST(NeckVolume, GrowingPackingKeepsItsMaterialVolume)
   report("growing packing: wall caps / sum of 4/3 pi a0^3", eval(lmp, "c_vsum[2]") / v0);
   EXPECT_GT(eval(lmp, "f_grow[2]"), 1.005);
   EXPECT_NEAR(eval(lmp, "f_grow[6]"), v0, 1e-14 * v0);    // the fix's conserved volume
-  EXPECT_GT(eval(lmp, "c_vsum[2]"), 0.0);    // the wall cuts caps
-  EXPECT_GT(spheres, 0.01);                  // whole spheres count the overlaps twice
+  EXPECT_GT(eval(lmp, "c_vsum[2]"), 0.0);                 // the wall cuts caps
+  EXPECT_GT(spheres, 0.01);                               // whole spheres count the overlaps twice
   EXPECT_LT(sinters, 1e-3 * spheres);
   cmds(lmp, {"unfix 1", "run 50 post no"});
   const double held = std::fabs(eval(lmp, "v_material") / v0 - 1.0);
@@ -234,8 +234,9 @@ TEST(SharedCaps, ClosedFormsAndDerivatives)
   };
   double dworst = 0.0;
   const double e = 1e-6;
-  for (const Case &c : {Case{1.0, 0.3, 0.5, 0.4}, Case{1.2, -0.2, 0.7, -0.1}, Case{0.9, 0.6, 0.1, 0.8},
-                        Case{1.0, -0.4, -0.1, 0.6}, Case{1.1, 0.85, 0.2, 0.3}}) {
+  for (const Case &c :
+       {Case{1.0, 0.3, 0.5, 0.4}, Case{1.2, -0.2, 0.7, -0.1}, Case{0.9, 0.6, 0.1, 0.8},
+        Case{1.0, -0.4, -0.1, 0.6}, Case{1.1, 0.85, 0.2, 0.3}}) {
     auto vol = [&](double a, double p1, double p2) {
       return FixSinterGrow::double_cap(a, p1, p2, c.cos_angle).volume;
     };
@@ -261,14 +262,16 @@ TEST(SharedCaps, SphereInACubeOfWalls)
 {
   const double d[6] = {1, 1, 1, 1, 1, 1}, rj[6] = {-1, -1, -1, -1, -1, -1};
   const double dir[18] = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
-  const double r3 = sqrt(3.0), caps_peak = 4.0 / 3.0 * M_PI * r3 * r3 * r3 - 6.0 * cap_volume(r3, r3 - 1.0);
+  const double r3 = sqrt(3.0),
+               caps_peak = 4.0 / 3.0 * M_PI * r3 * r3 * r3 - 6.0 * cap_volume(r3, r3 - 1.0);
   report("sphere in a cube: the largest volume of the caps alone", caps_peak);
   double worst = 0.0;
   for (double a : {1.45, 1.55, 1.7}) {
     const double a0 = cbrt(ball_in_cube(a) / (4.0 / 3.0 * M_PI));
     // the closed form of the volume against the integral
     const double edges = FixSinterGrow::double_cap(a, 1.0, 1.0, 0.0).volume;
-    const double closed = 4.0 / 3.0 * M_PI * a * a * a - 6.0 * cap_volume(a, a - 1.0) + 12.0 * edges;
+    const double closed =
+        4.0 / 3.0 * M_PI * a * a * a - 6.0 * cap_volume(a, a - 1.0) + 12.0 * edges;
     EXPECT_NEAR(closed, ball_in_cube(a), 1e-12) << a;
     const auto root = FixSinterGrow::conserved_radius(a0, a0, 6, d, rj, dir);
     ASSERT_TRUE(root.converged);
@@ -290,34 +293,41 @@ TEST(SharedCaps, SphereInACubeOfWalls)
 // where 4/3 pi a^3 - 2 caps + the shared part = 4/3 pi
 TEST(SharedCaps, ThreeOverlappingSpheresKeepTheirVolume)
 {
-  auto *lmp = open_lammps();
-  cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
-  const double s = 1.4;
-  cmds(lmp, {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(s) + " 0 0",
-             "create_atoms 1 single " + num(s / 2) + " " + num(s * sqrt(3.0) / 2) + " 0",
-             "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
-             "pair_coeff * * sinter/combined 100 5 1000 50 0.3 1 1 20 1 30 3 1 damping velocity "
-             "tangential linear_history 40 0.5 0.5",
-             "neighbor 1.0 bin", "timestep 0.005", "fix grow all sinter/grow", "run 300 post no"});
-  const auto r = gather(lmp, "radius", 1);
-  const double cos60 = 0.5, p = s / 2;
-  double worst = 0.0;
-  for (double a : r) {
-    const double v = 4.0 / 3.0 * M_PI * a * a * a - 2.0 * cap_volume(a, a - p) +
-        FixSinterGrow::double_cap(a, p, p, cos60).volume;
-    worst = std::max(worst, std::fabs(v / (4.0 / 3.0 * M_PI) - 1.0));
+  for (const std::string shared : {"yes", "no"}) {
+    auto *lmp = open_lammps();
+    cmds(lmp, closed_box("-4 6 -4 4 -4 4"));
+    const double s = 1.4;
+    cmds(lmp,
+         {"create_atoms 1 single 0 0 0", "create_atoms 1 single " + num(s) + " 0 0",
+          "create_atoms 1 single " + num(s / 2) + " " + num(s * sqrt(3.0) / 2) + " 0",
+          "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
+          "pair_coeff * * sinter/combined 100 5 1000 50 0.3 1 1 20 1 30 3 1 damping velocity "
+          "tangential linear_history 40 0.5 0.5",
+          "neighbor 1.0 bin", "timestep 0.005", "fix grow all sinter/grow shared " + shared,
+          "run 300 post no"});
+    const auto r = gather(lmp, "radius", 1);
+    const double cos60 = 0.5, p = s / 2;
+    double worst = 0.0;
+    for (double a : r) {
+      const double v = 4.0 / 3.0 * M_PI * a * a * a - 2.0 * cap_volume(a, a - p) +
+          FixSinterGrow::double_cap(a, p, p, cos60).volume;
+      worst = std::max(worst, std::fabs(v / (4.0 / 3.0 * M_PI) - 1.0));
+    }
+    // the radius from the caps alone
+    double lo = 1.0, hi = 2.0;
+    for (int it = 0; it < 200; it++) {
+      const double a = 0.5 * (lo + hi);
+      (4.0 / 3.0 * M_PI * a * a * a - 2.0 * cap_volume(a, a - p) < 4.0 / 3.0 * M_PI ? lo : hi) = a;
+    }
+    if (shared == "yes") {
+      report("three spheres: radius a/a0", r[0]);
+      report("three spheres: max relative volume error with the shared part", worst);
+      report("three spheres: radius from the caps alone", lo);
+      EXPECT_GT(FixSinterGrow::double_cap(r[0], p, p, cos60).volume, 1e-3);
+      EXPECT_LT(worst, 1e-14);
+      EXPECT_GT(lo - r[0], 1e-3);
+    } else    // the control: the caps alone
+      for (double a : r) EXPECT_NEAR(a, lo, 1e-14);
+    delete lmp;
   }
-  // the radius from the caps alone
-  double lo = 1.0, hi = 2.0;
-  for (int it = 0; it < 200; it++) {
-    const double a = 0.5 * (lo + hi);
-    (4.0 / 3.0 * M_PI * a * a * a - 2.0 * cap_volume(a, a - p) < 4.0 / 3.0 * M_PI ? lo : hi) = a;
-  }
-  report("three spheres: radius a/a0", r[0]);
-  report("three spheres: max relative volume error with the shared part", worst);
-  report("three spheres: radius from the caps alone", lo);
-  EXPECT_GT(FixSinterGrow::double_cap(r[0], p, p, cos60).volume, 1e-3);
-  EXPECT_LT(worst, 1e-14);
-  EXPECT_GT(lo - r[0], 1e-3);
-  delete lmp;
 }
