@@ -224,26 +224,57 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
     }
     return f;
   };
-  // -f and -f' with the shared volumes: decreasing, as the root finder takes it
-  auto g = [&](double r, double &dg) {
-    double df, f = caps(r, df);
+  // the shared volumes at rs and their derivative in the radius
+  double rs = (a > a0) ? a : a0, ws = 0.0, dws = 0.0;
+  auto shared_at = [&](double r) {
+    double df;
+    caps(r, df);    // the heights at r
+    ws = dws = 0.0;
     for (int q = 0; q < npairs; q++) {
       const int j = pair_j[q], k = pair_k[q];
       if (h[j] <= 0.0 || h[k] <= 0.0) continue;
       const auto w = double_cap(r, r - h[j], r - h[k], pair_cos[q]);
       if (w.volume <= 0.0) continue;
-      f += TO_CUBE * w.volume;
-      df += TO_CUBE * (w.d_a + w.d_p1 * dpda[j] + w.d_p2 * dpda[k]);
+      ws += TO_CUBE * w.volume;
+      dws += TO_CUBE * (w.d_a + w.d_p1 * dpda[j] + w.d_p2 * dpda[k]);
     }
-    dg = -df;
+  };
+  // -f and -f' with the shared volumes linearised about rs: decreasing, as the root
+  // finder takes it
+  auto g = [&](double r, double &dg) {
+    double df;
+    const double f = caps(r, df) + (ws + dws * (r - rs));
+    dg = -(df + dws);
     return -f;
+  };
+  // and with W itself at every iterate
+  auto g_exact = [&](double r, double &dg) {
+    shared_at(r);
+    rs = r;
+    return g(r, dg);
+  };
+  auto solve = [&](auto fn, double start) {
+    double dg;
+    double hi = (start > a0) ? start : a0, step = (start > a0) ? start - a0 : 1e-3 * a0;
+    for (int it = 0; it < SinterRoot::MAX_ITERATIONS && fn(hi, dg) > 0.0; it++) {
+      hi += step;
+      step *= 2.0;
+    }
+    return SinterRoot::newton(fn, a0, hi, (start > a0 && start < hi) ? start : hi);
   };
   double df;
   if (caps(a0, df) >= 0.0) return {a0, true};    // no caps
-  double hi = (a > a0) ? a : a0, step = (a > a0) ? a - a0 : 1e-3 * a0;
-  for (int it = 0; it < SinterRoot::MAX_ITERATIONS && g(hi, df) > 0.0; it++) {
-    hi += step;
-    step *= 2.0;
+  if (npairs == 0) return solve(g, a);
+  // W linearised about the radius of the last step, and again about the root while that
+  // moves by more than 1e-6 of it: over a step the root moves by the step's growth, and
+  // the error is of the order of its square (below 1e-12 of the radius). Where the
+  // linearised volume has no root (caps that begin to overlap in this solve), W itself.
+  for (int it = 0; it < 10; it++) {
+    shared_at(rs);
+    const auto root = solve(g, it == 0 ? a : rs);
+    if (!root.converged) break;
+    if (fabs(root.x - rs) <= 1e-6 * rs) return root;
+    rs = root.x;
   }
-  return SinterRoot::newton(g, a0, hi, (a > a0 && a < hi) ? a : hi);
+  return solve(g_exact, a);
 }
