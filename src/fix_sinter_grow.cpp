@@ -304,12 +304,8 @@ void FixSinterGrow::pre_force(int)
   double *radius = atom->radius;
   const int *mask = atom->mask;
   const double *a0 = store->vstore;
-  // with the volume rule a full particle keeps its radius: its sphere covers its cell,
-  // and a radius that kept its volume would grow without bound as the part of its
-  // sphere left in the cell, dV/da, vanishes
-  const double *full = volume_every ? fraction->vstore : nullptr;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit) || (full && full[i] >= 1.0)) continue;
+    if (!(mask[i] & groupbit)) continue;
     const int k = i * MAX_CONTACTS;
     const auto root = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k],
                                        shared ? &cdir[3 * k] : nullptr);

@@ -155,18 +155,16 @@ TEST(VolumeRule, ContactsSinterPastPhiToTheOverlap)
   delete lmp;
 }
 
-// full (V0 / V_cell = 0.853 >= full 0.8): no contact sinters and the radii are kept;
-// = the law without sintering (tau_s NULL) bit for bit; full 0.9: sinters as with full 1
+// full (V0 / V_cell = 0.853 >= full 0.8): no contact sinters; = the law without
+// sintering (tau_s NULL) bit for bit; full 0.9: sinters as with full 1
 TEST(VolumeRule, FullParticlesStopTheirPairAndWallContacts)
 {
   std::vector<History> runs;
-  for (const std::string &tau : {std::string("20"), std::string("NULL")}) {
-    auto *lmp = cube_layer("volume 5 full 0.8", tau);
-    const auto r0 = gather(lmp, "radius", 1);
+  for (const std::string &c : {std::string("volume 5 full 0.8"), std::string("NULL")}) {
+    auto *lmp = (c == "NULL") ? cube_layer("", "NULL") : cube_layer(c);
     cmd(lmp, "run 400 post no");
     runs.push_back(history(lmp));
-    EXPECT_EQ(eval(lmp, "f_grow[5]"), 1.0) << "all four full";
-    EXPECT_EQ(gather(lmp, "radius", 1), r0) << "a full particle keeps its radius";
+    if (c != "NULL") EXPECT_EQ(eval(lmp, "f_grow[5]"), 1.0) << "all four full";
     delete lmp;
   }
   EXPECT_EQ(runs[0].pair, runs[1].pair);
