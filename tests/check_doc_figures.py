@@ -224,6 +224,8 @@ GVIS = LAYER + "layer_growth_volume_viscous.csv"
 GVIS_CELLS = LAYER + "layer_growth_volume_viscous_volume.csv"
 S500F = LAYER + "layer500_tau66_free_volume.csv"
 S500F_CELLS = LAYER + "layer500_tau66_free_volume_volume.csv"
+S500C = LAYER + "layer500_tau66_free_caps_alone.csv"
+S500K = LAYER + "layer500_tau66_from36s_"    # + free, fixed, full95, dt1, shared
 S500H = LAYER + "layer500_tau66_held_volume.csv"
 S500H_CELLS = LAYER + "layer500_tau66_held_volume_volume.csv"
 LOG_VISC = "examples/layer/log.17Dec26.layer_n1_viscous.g++.2"
@@ -1457,16 +1459,39 @@ claims(
      lambda: 180 / 666.0, lambda: -thickness_change(S500H, 18),
      lambda: next(t for t in column(S500H, "t_s") if thickness_change(S500H, t) <= -25.0),
      lambda: 24 / 66.6, lambda: -thickness_change(S500H, 24)),
-    ("its solid fraction reaches [[0.914]] at [[39.2]] s\n  ([[0.59]] τ_s), with the fullest cell at [[0.977]] and no particle full",
-     lambda: peak(S500F, "solid_fraction"),
-     lambda: column(S500F, "t_s")[column(S500F, "solid_fraction").index(peak(S500F, "solid_fraction"))],
-     lambda: column(S500F, "t_s")[-1] / 66.6, lambda: peak(S500F_CELLS, "cell_fraction_max")),
-    ("its in-plane stress oscillates with a growing amplitude\n  from [[38.6]] s ([[660]] Pa, then −[[5.30]], −[[6.96]], [[3.23]] and [[37.3]] kPa 0.2 s apart)",
-     lambda: next(t for t, p in zip(column(S500F, "t_s"), column(S500F, "stress_inplane_pa"))
-                  if t > 30 and abs(p) > 500),
-     lambda: at(S500F, 38.6, "stress_inplane_pa"), lambda: -at(S500F, 38.8, "stress_inplane_pa") / 1e3,
-     lambda: -at(S500F, 39.0, "stress_inplane_pa") / 1e3, lambda: at(S500F, 39.2, "stress_inplane_pa") / 1e3,
-     lambda: at(S500F, 39.4, "stress_inplane_pa") / 1e3),
+    ("free, its solid fraction\n  passes [[0.9]] at [[33]] s ([[0.50]] τ_s) and reaches [[0.992]] at [[61]] s ([[0.92]] τ_s), thickness\n"
+     "  −[[20.73]] %, width −[[14.68]] %. From [[45]] s on particles are full ([[21.4]] % at [[61]] s), and the\n"
+     "  fullest cell reaches V0/V_cell = [[1.0060]]",
+     lambda: 0.9, lambda: next(t for t, f in zip(column(S500F, "t_s"), column(S500F, "solid_fraction")) if f > 0.9),
+     lambda: next(t for t, f in zip(column(S500F, "t_s"), column(S500F, "solid_fraction")) if f > 0.9) / 66.6,
+     lambda: peak(S500F, "solid_fraction"), lambda: column(S500F, "t_s")[-1], lambda: column(S500F, "t_s")[-1] / 66.6,
+     lambda: -thickness_change(S500F, 61), lambda: -100 * (at(S500F, 61, "box_width_m") / at(S500F, 0, "box_width_m") - 1),
+     lambda: next(t for t, f in zip(column(S500F_CELLS, "t_s"), column(S500F_CELLS, "full_share")) if f > 0),
+     lambda: 100 * column(S500F_CELLS, "full_share")[-1], lambda: column(S500F_CELLS, "t_s")[-1],
+     lambda: peak(S500F_CELLS, "cell_fraction_max")),
+    ("From [[53]] s the stresses jump (in-plane [[8.12]] kPa, normal −[[30.9]] kPa at\n  [[53]] s, against tens of Pa before)",
+     lambda: next(t for t, p in zip(column(S500F, "t_s"), column(S500F, "stress_normal_pa")) if t > 30 and abs(p) > 1000),
+     lambda: at(S500F, 53, "stress_inplane_pa") / 1e3, lambda: -at(S500F, 53, "stress_normal_pa") / 1e3, lambda: 53),
+    ("The same layer with the caps alone stops at [[39.4]] s with the barostat's halt, at a\n  solid fraction of [[0.914]]",
+     lambda: column(S500C, "t_s")[-1], lambda: peak(S500C, "solid_fraction")),
+    ("the same run: stops at [[39.4]] s (in-plane stress [[36.9]] kPa), as the whole run",
+     lambda: 36 + column(S500K + "free.csv", "t_s")[-1],
+     lambda: column(S500K + "free.csv", "stress_inplane_pa")[-1] / 1e3),
+    ("swings up to [[791]] kPa within [[6]] s: not the barostat",
+     lambda: max(abs(v) for v in column(S500K + "fixed.csv", "stress_inplane_pa")) / 1e3,
+     lambda: column(S500K + "fixed.csv", "t_s")[-1]),
+    ("[[9.8]] % of the particles full, their contacts\n    no longer sintering): stops at [[39.6]] s: not the sintering",
+     lambda: 100 * column(S500K + "full95_volume.csv", "full_share")[-1],
+     lambda: 36 + column(S500K + "full95.csv", "t_s")[-1]),
+    ("the time step halved: stops at [[37.0]] s: not the time step",
+     lambda: 36 + column(S500K + "dt1.csv", "t_s")[-1]),
+    ("runs on calmly (in-plane\n    stress at most [[277]] Pa over the [[6]] s) to a solid fraction of [[0.949]] at [[42]] s.",
+     lambda: max(abs(v) for v in column(S500K + "shared.csv", "stress_inplane_pa")),
+     lambda: column(S500K + "shared.csv", "t_s")[-1], lambda: column(S500K + "shared.csv", "solid_fraction")[-1],
+     lambda: 36 + column(S500K + "shared.csv", "t_s")[-1]),
+    ("the layer compacts at once ([[0.907]] to [[0.921]] in [[0.2]] s)",
+     lambda: column(S500K + "shared.csv", "solid_fraction")[0], lambda: column(S500K + "shared.csv", "solid_fraction")[1],
+     lambda: column(S500K + "shared.csv", "t_s")[1]),
     ("the film reaches a solid fraction of [[0.874]] at [[50]] s\n  (thickness −[[34.49]] %)",
      lambda: peak(S500H, "solid_fraction"),
      lambda: column(S500H, "t_s")[column(S500H, "solid_fraction").index(peak(S500H, "solid_fraction"))],
