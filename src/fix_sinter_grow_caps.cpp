@@ -179,30 +179,6 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
 {
   const double a03 = a0 * a0 * a0;
   constexpr double TO_CUBE = 3.0 / (4.0 * MY_PI);    // a volume in units of a^3
-  // the pairs of contacts whose caps can share volume: a point beyond both planes lies
-  // in both other spheres, so the two must overlap (a sphere must cross a wall plane)
-  constexpr int MAX_PAIRS = MAX_CONTACTS * (MAX_CONTACTS - 1) / 2;
-  int pair_j[MAX_PAIRS], pair_k[MAX_PAIRS];
-  double pair_cos[MAX_PAIRS];
-  int npairs = 0;
-  for (int k = 1; dir && k < ncontacts; k++)
-    for (int j = 0; j < k; j++) {
-      const double *nj = &dir[3 * j], *nk = &dir[3 * k];
-      const double cos_jk = nj[0] * nk[0] + nj[1] * nk[1] + nj[2] * nk[2];
-      bool meet = true;
-      if (rj[j] >= 0.0 && rj[k] >= 0.0)
-        meet = d[j] * d[j] + d[k] * d[k] - 2.0 * d[j] * d[k] * cos_jk <
-            (rj[j] + rj[k]) * (rj[j] + rj[k]);
-      else if (rj[j] >= 0.0)
-        meet = d[j] * cos_jk + rj[j] > d[k];
-      else if (rj[k] >= 0.0)
-        meet = d[k] * cos_jk + rj[k] > d[j];
-      if (!meet) continue;
-      pair_j[npairs] = j;
-      pair_k[npairs] = k;
-      pair_cos[npairs++] = cos_jk;
-    }
-
   double h[MAX_CONTACTS], dpda[MAX_CONTACTS];
   // f and f' of the caps alone
   auto caps = [&](double r, double &df) {
@@ -224,19 +200,35 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
     }
     return f;
   };
-  // the shared volumes at rs and their derivative in the radius
+  // the shared volumes at r and their derivative in the radius, for the pairs of caps
+  // that meet on the sphere: the angle between their axes below the sum of their
+  // half-angles (always if that sum is pi or more)
   double rs = (a > a0) ? a : a0, ws = 0.0, dws = 0.0;
+  double cos_half[MAX_CONTACTS], sin_half[MAX_CONTACTS];
   auto shared_at = [&](double r) {
     double df;
     caps(r, df);    // the heights at r
     ws = dws = 0.0;
-    for (int q = 0; q < npairs; q++) {
-      const int j = pair_j[q], k = pair_k[q];
-      if (h[j] <= 0.0 || h[k] <= 0.0) continue;
-      const auto w = double_cap(r, r - h[j], r - h[k], pair_cos[q]);
-      if (w.volume <= 0.0) continue;
-      ws += TO_CUBE * w.volume;
-      dws += TO_CUBE * (w.d_a + w.d_p1 * dpda[j] + w.d_p2 * dpda[k]);
+    for (int k = 0; k < ncontacts; k++) {
+      if (h[k] <= 0.0) continue;
+      cos_half[k] = (r - h[k]) / r;
+      sin_half[k] = sqrt(std::max(0.0, 1.0 - cos_half[k] * cos_half[k]));
+    }
+    for (int k = 1; k < ncontacts; k++) {
+      if (h[k] <= 0.0) continue;
+      const double *nk = &dir[3 * k];
+      for (int j = 0; j < k; j++) {
+        if (h[j] <= 0.0) continue;
+        const double *nj = &dir[3 * j];
+        const double cos_jk = nj[0] * nk[0] + nj[1] * nk[1] + nj[2] * nk[2];
+        if (cos_half[j] + cos_half[k] > 0.0 &&
+            cos_jk <= cos_half[j] * cos_half[k] - sin_half[j] * sin_half[k])
+          continue;
+        const auto w = double_cap(r, r - h[j], r - h[k], cos_jk);
+        if (w.volume <= 0.0) continue;
+        ws += TO_CUBE * w.volume;
+        dws += TO_CUBE * (w.d_a + w.d_p1 * dpda[j] + w.d_p2 * dpda[k]);
+      }
     }
   };
   // -f and -f' with the shared volumes linearised about rs: decreasing, as the root
@@ -264,16 +256,22 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
   };
   double df;
   if (caps(a0, df) >= 0.0) return {a0, true};    // no caps
-  if (npairs == 0) return solve(g, a);
+  if (!dir || ncontacts < 2) return solve(g, a);
   // W linearised about the radius of the last step, and again about the root while that
   // moves by more than 1e-6 of it: over a step the root moves by the step's growth, and
-  // the error is of the order of its square (below 1e-12 of the radius). Where the
-  // linearised volume has no root (caps that begin to overlap in this solve), W itself.
+  // the error is of the order of its square (below 1e-12 of the radius). No shared
+  // volume at the start and at the root: the caps' root, exact. Where the linearised
+  // volume has no root (caps that begin to overlap in this solve), W itself.
   for (int it = 0; it < 10; it++) {
     shared_at(rs);
+    const bool none = (ws == 0.0 && dws == 0.0);
     const auto root = solve(g, it == 0 ? a : rs);
     if (!root.converged) break;
     if (fabs(root.x - rs) <= 1e-6 * rs) return root;
+    if (none) {
+      shared_at(root.x);
+      if (ws == 0.0 && dws == 0.0) return root;
+    }
     rs = root.x;
   }
   return solve(g_exact, a);
