@@ -311,8 +311,9 @@ void FixSinterGrow::pre_force(int)
                                        shared ? &cdir[3 * k] : nullptr);
     if (!root.converged && nroot_failed++ == 0)
       error->warning(FLERR,
-                     "Fix sinter/grow: the radius of atom {} did not converge in {} iterations "
-                     "(last iterate {:.17g}); further such radii are counted, not reported{}",
+                     "Fix sinter/grow: the radius of atom {} has no root or did not converge in "
+                     "{} iterations (radius set to {:.17g}); further such radii are counted, not "
+                     "reported{}",
                      atom->tag[i], SinterRoot::MAX_ITERATIONS, root.x,
                      Granular_NS::GranSubModNormalSinter::rank_suffix(comm->me));
     radius[i] = root.x;
@@ -374,7 +375,7 @@ void FixSinterGrow::find_contacts()
       if (c[0] == 0.0) continue;
       const double dx = x[i][0] - c[4], dy = x[i][1] - c[5], dz = x[i][2] - c[6];
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
-      if (r < radius[i]) add(i, r, -1.0, -1.0 / r, dx, dy, dz);
+      if (r < radius[i] && r > 0.0) add(i, r, -1.0, -1.0 / r, dx, dy, dz);
     }
 }
 

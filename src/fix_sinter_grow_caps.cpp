@@ -166,11 +166,14 @@ FixSinterGrow::DoubleCap FixSinterGrow::double_cap(double a, double p1, double p
    rj is cut by the plane of the intersection circle, h = (rj^2 - (a - d)^2) /
    (2 d), p = a - h (dp/da = a / d); a plane at distance d: h = a - d. dir:
    the unit vectors to the contacts (3 per contact) for the shared volumes W;
-   nullptr: the caps alone. f(a0) <= 0, and f increases in a: bracketed from
-   a0 upwards, Newton from the current radius a. (The caps alone have a
-   largest volume where their spherical areas cover the sphere: a sphere in a
-   cube, 6.74 at a = sqrt 3 against the cube's 8; the shared volumes move
-   that limit to the cell's.)
+   nullptr: the caps alone. Bracketed from a0 upwards, Newton from the
+   current radius a. A radius without a root is returned as not converged:
+   the current one where neither volume has a root, the caps' one where the
+   second-order volume exceeds 4/3 pi a0^3 already at a0 (caps that share
+   much of their volume). The caps alone have a largest volume where their
+   spherical areas cover the sphere (a sphere in a cube of side 2: 7.85 at
+   a = 1.5, against the cube's 8); the shared volumes move that limit to the
+   cell's.
 ------------------------------------------------------------------------- */
 
 SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int ncontacts,
@@ -245,15 +248,24 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
     rs = r;
     return g(r, dg);
   };
-  auto solve = [&](auto fn, double start) {
+  // the root in a bracket [a0, hi]; none: {start, false}
+  auto solve = [&](auto fn, double start) -> SinterRoot::Root {
     double dg;
+    if (fn(a0, dg) <= 0.0) return {start, false};    // the volume at a0 already V0
     double hi = (start > a0) ? start : a0, step = (start > a0) ? start - a0 : 1e-3 * a0;
-    for (int it = 0; it < SinterRoot::MAX_ITERATIONS && fn(hi, dg) > 0.0; it++) {
+    bool bracketed = false;
+    for (int it = 0; it < SinterRoot::MAX_ITERATIONS; it++) {
+      if (fn(hi, dg) <= 0.0) {
+        bracketed = true;
+        break;
+      }
       hi += step;
       step *= 2.0;
     }
+    if (!bracketed) return {start, false};
     return SinterRoot::newton(fn, a0, hi, (start > a0 && start < hi) ? start : hi);
   };
+  if (ncontacts > MAX_CONTACTS) return {a, false};
   double df;
   if (caps(a0, df) >= 0.0) return {a0, true};    // no caps
   if (!dir || ncontacts < 2) return solve(g, a);
@@ -274,5 +286,10 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
     }
     rs = root.x;
   }
-  return solve(g_exact, a);
+  const auto exact = solve(g_exact, a);
+  if (exact.converged) return exact;
+  // no root of the second-order volume above a0 (caps that share much of their volume,
+  // points in four spheres): the caps alone, a lower bound, reported as not converged
+  ws = dws = 0.0;
+  return {solve(g, a).x, false};
 }

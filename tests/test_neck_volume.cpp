@@ -80,6 +80,35 @@ double ball_in_cube(double a)
   return v;
 }
 
+// the part of the ball of radius a beyond the planes n1.x = p1 and n2.x = p2
+// (n1.n2 = cos_angle), by slices normal to n1: at n1.x = s the disk of radius
+// sqrt(a^2 - s^2) beyond the chord where plane 2 cuts it, at distance q = (p2 - s cos) /
+// sin from the disk's centre (8-point Gauss-Legendre on 2000 pieces)
+double ball_beyond_two_planes(double a, double p1, double p2, double cos_angle)
+{
+  static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                              0.9602898564975363},
+                      w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                              0.1012285362903763};
+  const double sin_angle = sqrt(1.0 - cos_angle * cos_angle);
+  auto segment = [&](double s) {
+    const double r2 = std::max(0.0, a * a - s * s), r = sqrt(r2);
+    const double q = (p2 - s * cos_angle) / sin_angle;
+    if (q >= r) return 0.0;
+    if (q <= -r) return M_PI * r2;
+    return r2 * acos(q / r) - q * sqrt(r2 - q * q);
+  };
+  const int pieces = 2000;
+  double v = 0.0;
+  for (int p = 0; p < pieces; p++) {
+    const double lo = p1 + (a - p1) * p / pieces, hi = p1 + (a - p1) * (p + 1) / pieces;
+    const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    for (int k = 0; k < 4; k++)
+      v += half * w[k] * (segment(mid - half * x[k]) + segment(mid + half * x[k]));
+  }
+  return v;
+}
+
 // two spheres (radii r1, r2, centre distance d along x) in a closed box, evaluated
 // at run 0; optionally on a wall z = zwall with contacts
 LAMMPS_NS::LAMMPS *two_spheres(double r1, double r2, double d, const std::string &wall = "")
@@ -228,6 +257,21 @@ TEST(SharedCaps, ClosedFormsAndDerivatives)
   EXPECT_GT(FixSinterGrow::double_cap(1.0, 0.5, 0.5, cos(2.0)).volume, 0.0);    // 115 deg
   report("shared caps: max deviation from the closed forms (ball of radius 1)", worst);
 
+  // general cases against slices of the ball (ball_beyond_two_planes)
+  struct General {
+    double a, p1, p2, cos_angle;
+  };
+  double gworst = 0.0;
+  for (const General &c : {General{1.0, 0.3, 0.5, 0.4}, General{1.2, -0.2, 0.7, -0.1},
+                           General{1.0, -0.4, -0.1, 0.6}, General{1.0, -0.6, -0.5, -0.7},
+                           General{1.0, 0.6, 0.2, 0.999999}, General{1.0, 0.2, 0.6, -0.9999}}) {
+    const double got = FixSinterGrow::double_cap(c.a, c.p1, c.p2, c.cos_angle).volume;
+    const double ref = ball_beyond_two_planes(c.a, c.p1, c.p2, c.cos_angle);
+    gworst = std::max(gworst, std::fabs(got - ref));
+    EXPECT_NEAR(got, ref, 1e-9) << c.a << " " << c.p1 << " " << c.p2 << " " << c.cos_angle;
+  }
+  report("shared caps: max deviation from slices, general cases", gworst);
+
   // derivatives: d/da at fixed planes, d/dp1, d/dp2, against central differences
   struct Case {
     double a, p1, p2, cos_angle;
@@ -256,14 +300,15 @@ TEST(SharedCaps, ClosedFormsAndDerivatives)
 
 // a sphere in a cube of six walls at distance 1, grown past the edges: the radius that
 // keeps its volume is that of the ball within the cube. With the caps alone (the twelve
-// edges' shared volumes removed twice) there is none: their volume 4/3 pi a^3 - 6 caps
-// peaks at a = sqrt 3, below these volumes
+// edges' shared volumes removed twice) their volume 4/3 pi a^3 - 6 caps peaks at a = 1.5
+// (d/da = 4 pi a (3 - 2 a)), 2.5 pi: a larger volume has no radius, a smaller one a
+// radius too large
 TEST(SharedCaps, SphereInACubeOfWalls)
 {
   const double d[6] = {1, 1, 1, 1, 1, 1}, rj[6] = {-1, -1, -1, -1, -1, -1};
   const double dir[18] = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
-  const double r3 = sqrt(3.0),
-               caps_peak = 4.0 / 3.0 * M_PI * r3 * r3 * r3 - 6.0 * cap_volume(r3, r3 - 1.0);
+  const double caps_peak = 4.0 / 3.0 * M_PI * 1.5 * 1.5 * 1.5 - 6.0 * cap_volume(1.5, 0.5);
+  EXPECT_NEAR(caps_peak, 2.5 * M_PI, 1e-14);
   report("sphere in a cube: the largest volume of the caps alone", caps_peak);
   double worst = 0.0;
   for (double a : {1.45, 1.55, 1.7}) {
@@ -281,8 +326,16 @@ TEST(SharedCaps, SphereInACubeOfWalls)
     worst = std::max(worst, std::fabs(ball_in_cube(root.x) / v0 - 1.0));
     EXPECT_NEAR(ball_in_cube(root.x), v0, 1e-14 * v0) << a;
     EXPECT_NEAR(root.x, a, 1e-12 * a) << a;
-    EXPECT_LT(caps_peak, v0) << a;
+    const auto alone = FixSinterGrow::conserved_radius(a0, a0, 6, d, rj, nullptr);
+    if (v0 > caps_peak)
+      EXPECT_FALSE(alone.converged) << a << ": no radius of the caps alone";
+    else {
+      EXPECT_TRUE(alone.converged) << a;
+      EXPECT_GT(alone.x, a + 1e-3) << a;
+    }
   }
+  EXPECT_LT(ball_in_cube(1.45), caps_peak);
+  EXPECT_GT(ball_in_cube(1.55), caps_peak);
   report("sphere in a cube: max relative deviation of the ball within the cube at the radius "
          "from the volume",
          worst);
@@ -290,7 +343,7 @@ TEST(SharedCaps, SphereInACubeOfWalls)
 
 // three equal spheres (a0 = 1) on an equilateral triangle of side 1.4, held in place:
 // each one's two caps (half-angle acos(0.7 / a) > 30 deg) overlap, and the radii settle
-// where 4/3 pi a^3 - 2 caps + the shared part = 4/3 pi
+// where 4/3 pi a^3 - 2 caps + the shared part (by slices of the ball) = 4/3 pi
 TEST(SharedCaps, ThreeOverlappingSpheresKeepTheirVolume)
 {
   for (const std::string shared : {"yes", "no"}) {
@@ -310,7 +363,7 @@ TEST(SharedCaps, ThreeOverlappingSpheresKeepTheirVolume)
     double worst = 0.0;
     for (double a : r) {
       const double v = 4.0 / 3.0 * M_PI * a * a * a - 2.0 * cap_volume(a, a - p) +
-          FixSinterGrow::double_cap(a, p, p, cos60).volume;
+          ball_beyond_two_planes(a, p, p, cos60);
       worst = std::max(worst, std::fabs(v / (4.0 / 3.0 * M_PI) - 1.0));
     }
     // the radius from the caps alone
@@ -324,7 +377,7 @@ TEST(SharedCaps, ThreeOverlappingSpheresKeepTheirVolume)
       report("three spheres: max relative volume error with the shared part", worst);
       report("three spheres: radius from the caps alone", lo);
       EXPECT_GT(FixSinterGrow::double_cap(r[0], p, p, cos60).volume, 1e-3);
-      EXPECT_LT(worst, 1e-14);
+      EXPECT_LT(worst, 1e-10);    // the slices' accuracy (2e-11 of a unit ball above)
       EXPECT_GT(lo - r[0], 1e-3);
     } else    // the control: the caps alone
       for (double a : r) EXPECT_NEAR(a, lo, 1e-14);
