@@ -212,11 +212,20 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
     double df;
     caps(r, df);    // the heights at r
     ws = dws = 0.0;
+    // no two caps meet if their axes are farther apart than twice the largest half-angle
+    double cos_widest = 1.0;
+    const double inv_r = 1.0 / r;
     for (int k = 0; k < ncontacts; k++) {
       if (h[k] <= 0.0) continue;
-      cos_half[k] = (r - h[k]) / r;
-      sin_half[k] = sqrt(std::max(0.0, 1.0 - cos_half[k] * cos_half[k]));
+      cos_half[k] = (r - h[k]) * inv_r;
+      sin_half[k] = -1.0;    // when needed
+      cos_widest = std::min(cos_widest, cos_half[k]);
     }
+    const double cos_apart = (cos_widest > 0.0) ? 2.0 * cos_widest * cos_widest - 1.0 : -2.0;
+    auto sin_of = [&](int k) {
+      if (sin_half[k] < 0.0) sin_half[k] = sqrt(std::max(0.0, 1.0 - cos_half[k] * cos_half[k]));
+      return sin_half[k];
+    };
     for (int k = 1; k < ncontacts; k++) {
       if (h[k] <= 0.0) continue;
       const double *nk = &dir[3 * k];
@@ -224,8 +233,9 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
         if (h[j] <= 0.0) continue;
         const double *nj = &dir[3 * j];
         const double cos_jk = nj[0] * nk[0] + nj[1] * nk[1] + nj[2] * nk[2];
+        if (cos_jk <= cos_apart) continue;
         if (cos_half[j] + cos_half[k] > 0.0 &&
-            cos_jk <= cos_half[j] * cos_half[k] - sin_half[j] * sin_half[k])
+            cos_jk <= cos_half[j] * cos_half[k] - sin_of(j) * sin_of(k))
           continue;
         const auto w = double_cap(r, r - h[j], r - h[k], cos_jk);
         if (w.volume <= 0.0) continue;
@@ -249,9 +259,10 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
     return g(r, dg);
   };
   // the root in a bracket [a0, hi]; none: {start, false}
-  auto solve = [&](auto fn, double start) -> SinterRoot::Root {
+  auto solve = [&](auto fn, double start, bool check_a0) -> SinterRoot::Root {
     double dg;
-    if (fn(a0, dg) <= 0.0) return {start, false};    // the volume at a0 already V0
+    // the volume at a0 already V0 (the caps alone are below it: checked before)
+    if (check_a0 && fn(a0, dg) <= 0.0) return {start, false};
     double hi = (start > a0) ? start : a0, step = (start > a0) ? start - a0 : 1e-3 * a0;
     bool bracketed = false;
     for (int it = 0; it < SinterRoot::MAX_ITERATIONS; it++) {
@@ -268,7 +279,7 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
   if (ncontacts > MAX_CONTACTS) return {a, false};
   double df;
   if (caps(a0, df) >= 0.0) return {a0, true};    // no caps
-  if (!dir || ncontacts < 2) return solve(g, a);
+  if (!dir || ncontacts < 2) return solve(g, a, false);
   // W linearised about the radius of the last step, and again about the root while that
   // moves by more than 1e-6 of it: over a step the root moves by the step's growth, and
   // the error is of the order of its square (below 1e-12 of the radius). No shared
@@ -277,7 +288,7 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
   for (int it = 0; it < 10; it++) {
     shared_at(rs);
     const bool none = (ws == 0.0 && dws == 0.0);
-    const auto root = solve(g, it == 0 ? a : rs);
+    const auto root = solve(g, it == 0 ? a : rs, !none);
     if (!root.converged) break;
     if (fabs(root.x - rs) <= 1e-6 * rs) return root;
     if (none) {
@@ -286,10 +297,10 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
     }
     rs = root.x;
   }
-  const auto exact = solve(g_exact, a);
+  const auto exact = solve(g_exact, a, true);
   if (exact.converged) return exact;
   // no root of the second-order volume above a0 (caps that share much of their volume,
   // points in four spheres): the caps alone, a lower bound, reported as not converged
   ws = dws = 0.0;
-  return {solve(g, a).x, false};
+  return {solve(g, a, false).x, false};
 }
