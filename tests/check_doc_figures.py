@@ -227,6 +227,7 @@ S500F_CELLS = LAYER + "layer500_tau66_free_volume_volume.csv"
 S500C = LAYER + "layer500_tau66_free_caps_alone.csv"
 S500K = LAYER + "layer500_tau66_from36s_"    # + free, fixed, full95, dt1, shared
 S500H = LAYER + "layer500_tau66_held_volume.csv"
+S500HC = LAYER + "layer500_tau66_held_caps_alone.csv"
 S500H_CELLS = LAYER + "layer500_tau66_held_volume_volume.csv"
 LOG_VISC = "examples/layer/log.17Dec26.layer_n1_viscous.g++.2"
 LOG_N1 = "examples/layer/log.15Dec26.layer_n1.g++.2"
@@ -1492,18 +1493,18 @@ claims(
     ("the layer compacts at once ([[0.907]] to [[0.921]] in [[0.2]] s)",
      lambda: column(S500K + "shared.csv", "solid_fraction")[0], lambda: column(S500K + "shared.csv", "solid_fraction")[1],
      lambda: column(S500K + "shared.csv", "t_s")[1]),
-    ("the film reaches a solid fraction of [[0.874]] at [[50]] s\n  (thickness −[[34.49]] %)",
-     lambda: peak(S500H, "solid_fraction"),
-     lambda: column(S500H, "t_s")[column(S500H, "solid_fraction").index(peak(S500H, "solid_fraction"))],
-     lambda: -thickness_change(S500H, 50)),
-    ("thickness −[[28.63]] % at\n  [[80]] s with the radii still growing (a/a0 [[1.126]] → [[1.198]]) and the solid fraction falling\n"
-     "  to [[0.802]]; its fullest cell, at [[0.964]] at [[43]] s, empties to [[0.908]], and the share of\n"
-     "  full particles stays [[0]].",
-     lambda: -thickness_change(S500H, 80), lambda: column(S500H, "t_s")[-1],
+    ("the film thins\n  without a pause: −[[36.64]] % at [[50]] s, −[[41.17]] % at [[80]] s, its solid fraction [[0.903]] and\n"
+     "  [[0.973]], the radii at [[1.116]] and [[1.191]] a0; particles are full from [[51]] s ([[21.8]] % at [[80]] s,\n"
+     "  the fullest cell at [[1.0071]])",
+     lambda: -thickness_change(S500H, 50), lambda: 50, lambda: -thickness_change(S500H, 80),
+     lambda: column(S500H, "t_s")[-1], lambda: at(S500H, 50, "solid_fraction"), lambda: at(S500H, 80, "solid_fraction"),
      lambda: at(S500H, 50, "radius_over_a0"), lambda: at(S500H, 80, "radius_over_a0"),
-     lambda: at(S500H, 80, "solid_fraction"), lambda: peak(S500H_CELLS, "cell_fraction_max"),
-     lambda: column(S500H_CELLS, "t_s")[column(S500H_CELLS, "cell_fraction_max").index(peak(S500H_CELLS, "cell_fraction_max"))],
-     lambda: column(S500H_CELLS, "cell_fraction_max")[-1], lambda: peak(S500H_CELLS, "full_share")),
+     lambda: next(t for t, f in zip(column(S500H_CELLS, "t_s"), column(S500H_CELLS, "full_share")) if f > 0),
+     lambda: 100 * column(S500H_CELLS, "full_share")[-1], lambda: column(S500H_CELLS, "t_s")[-1],
+     lambda: peak(S500H_CELLS, "cell_fraction_max")),
+    ("`reference/layer500_tau66_held_caps_alone.csv`: −[[34.49]] % at [[50]] s, −[[28.63]] % at [[80]] s)",
+     lambda: -thickness_change(S500HC, 50), lambda: 50, lambda: -thickness_change(S500HC, 80),
+     lambda: column(S500HC, "t_s")[-1]),
 )
 
 # the volume rule's cost (bench/README.md), callgrind counts inside the run loop
