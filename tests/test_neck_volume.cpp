@@ -13,8 +13,9 @@
 //   parallel planes, its derivatives against central differences, and a sphere grown
 //   in a cube of six walls past the cube's edges against the volume of the sphere
 //   within the cube (an integral of the disk within the square);
-// - three mutually overlapping spheres held in place whose caps overlap: their radii
-//   keep the volume with the shared part added back, and not without it.
+// - three mutually overlapping spheres held in place whose caps overlap, and two on a
+//   wall whose wall and neck caps overlap: their radii keep the volume with the shared
+//   part added back (by slices of the ball), and not without it.
 // The 2-rank and periodic-image cases are in test_parallel.cpp.
 
 #include "lammps_fixture.h"
@@ -383,4 +384,38 @@ TEST(SharedCaps, ThreeOverlappingSpheresKeepTheirVolume)
       for (double a : r) EXPECT_NEAR(a, lo, 1e-14);
     delete lmp;
   }
+}
+
+// two equal spheres (a0 = 1) 1.2 apart on a wall 0.7 below their centres, held in
+// place: each one's wall cap (half-angle 45.6 deg) and neck cap (53.1 deg at a = 1)
+// overlap, their axes 90 deg apart: a wall and a pair contact sharing volume, through
+// fix wall/gran's contact points
+TEST(SharedCaps, SphereOnAWallNextToANeighbour)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-4 6 -4 4 -0.7 4"));
+  const double s = 1.2, zc = 0.0, wall = -0.7;
+  const std::string law = "sinter/combined 100 5 1000 50 0.3 1 1 20 1 30 3 1 damping velocity "
+                          "tangential linear_history 40 0.5 0.5";
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 " + num(zc), "create_atoms 1 single " + num(s) + " 0 " + num(zc),
+        "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
+        "pair_coeff * * " + law, "neighbor 1.0 bin", "timestep 0.005",
+        "fix base all wall/gran granular " + law + " zplane " + num(wall) + " NULL contacts",
+        "fix grow all sinter/grow wall base", "run 300 post no"});
+  const auto r = gather(lmp, "radius", 1);
+  const double p_pair = s / 2, p_wall = zc - wall;
+  double worst = 0.0;
+  for (double a : r) {
+    const double shared = ball_beyond_two_planes(a, p_pair, p_wall, 0.0);
+    const double v = 4.0 / 3.0 * M_PI * a * a * a - cap_volume(a, a - p_pair) -
+        cap_volume(a, a - p_wall) + shared;
+    EXPECT_GT(shared, 1e-3);
+    worst = std::max(worst, std::fabs(v / (4.0 / 3.0 * M_PI) - 1.0));
+  }
+  report("sphere on a wall next to a neighbour: radius a/a0", r[0]);
+  report("sphere on a wall next to a neighbour: max relative volume error", worst);
+  EXPECT_NEAR(r[0], r[1], 1e-14);
+  EXPECT_LT(worst, 1e-10);    // the slices' accuracy
+  delete lmp;
 }
