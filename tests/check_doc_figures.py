@@ -1531,15 +1531,17 @@ def vr_step():
 
 claims(
     "bench/README.md",
-    ("A check (the\nradical Voronoi cells of voro++ for every particle) counts [[222.7]] M instructions, what\n"
-     "[[14.6]] of its steps count ([[15.2]] M each); at the layer example's interval of [[2500]] steps it\n"
+    ("A check (the\nradical Voronoi cells of voro++ for every particle) counts [[265.7]] M instructions, what\n"
+     "[[14.7]] of its steps count ([[18.1]] M each); at the layer example's interval of [[2500]] steps it\n"
      "adds [[0.59]] % to a step",
      lambda: vr_check() / 1e6, lambda: vr_check() / vr_step(), lambda: vr_step() / 1e6, lambda: volume_every(),
      lambda: 100 * vr_check() / (volume_every() * vr_step())),
-    ("the fix's radii [[50.0]] % (the Newton solve of each radius alone [[44.4]] %), Pair [[41.2]] %.",
+    ("the fix's radii [[58.0]] % (the Newton solve of each radius alone [[52.3]] %), Pair [[34.6]] %.",
      lambda: 100 * vrc("FixSinterGrow::pre_force") / vrc("Verlet::run"),
      lambda: 100 * vrc("FixSinterGrow::conserved_radius") / vrc("Verlet::run"),
      lambda: 100 * vrc("PairGranular::compute") / vrc("Verlet::run")),
+    ("with `shared no` the same steps count [[8.1]] % less.",
+     lambda: 100 * (1 - vrc("shared no Verlet::run") / vrc("Verlet::run"))),
 )
 
 # the hot necks' tangential resistance against linear_history (bench/README.md)
