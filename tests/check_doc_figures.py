@@ -1540,8 +1540,8 @@ claims(
      lambda: 100 * vrc("FixSinterGrow::pre_force") / vrc("Verlet::run"),
      lambda: 100 * vrc("FixSinterGrow::conserved_radius") / vrc("Verlet::run"),
      lambda: 100 * vrc("PairGranular::compute") / vrc("Verlet::run")),
-    ("with `shared no` the same steps count [[8.1]] % less.",
-     lambda: 100 * (1 - vrc("shared no Verlet::run") / vrc("Verlet::run"))),
+    ("test for them, which adds [[8.1]] % to these steps (against `shared no`).",
+     lambda: 100 * (vrc("Verlet::run") / vrc("shared no Verlet::run") - 1)),
 )
 
 # the hot necks' tangential resistance against linear_history (bench/README.md)
