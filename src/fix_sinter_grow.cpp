@@ -353,6 +353,7 @@ void FixSinterGrow::find_contacts()
     const int k = i * MAX_CONTACTS + ncontact[i]++;
     cdist[k] = r;
     cradius[k] = rj;
+    if (!shared) return;    // the directions serve the shared volumes alone
     cdir[3 * k] = u * dx;
     cdir[3 * k + 1] = u * dy;
     cdir[3 * k + 2] = u * dz;

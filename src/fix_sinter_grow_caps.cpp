@@ -138,11 +138,7 @@ FixSinterGrow::DoubleCap FixSinterGrow::double_cap(double a, double p1, double p
   const double t1 = (p2 - p1 * cos_angle) / sin_angle;
   if (t1 < c1) {
     const auto top = circle_terms(a, p1, c1, beta1);
-    auto low = top;
-    if (t1 > -c1)
-      low = chord_terms(a, p1, c1, t1);
-    else
-      low = {-top.g, -top.h, -top.k};
+    const auto low = (t1 > -c1) ? chord_terms(a, p1, c1, t1) : ChordTerms{-top.g, -top.h, -top.k};
     w.volume += low.g - top.g;
     w.d_a += low.h - top.h;
     w.d_p1 = low.k - top.k;

@@ -53,44 +53,43 @@ std::vector<std::string> material_volume(const std::string &wall)
           "thermo_style custom step c_neck[*] c_vsum[*]"};
 }
 
-// the volume of the ball of radius a centred in the cube [-1, 1]^3, for sqrt 2 < a <
-// sqrt 3 (past the edges, not the corners): the integral over z of the area of the
-// disk of radius rho = sqrt(a^2 - z^2) within the square, the whole square where rho
-// >= sqrt 2, else the disk less its four segments beyond the sides (8-point
-// Gauss-Legendre on 400 pieces)
-double ball_in_cube(double a)
+// the integral of f over [lo, hi]: 8-point Gauss-Legendre on PIECES equal pieces
+template <class F> double gauss_legendre(F f, double lo, double hi, int pieces)
 {
   static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                               0.9602898564975363},
                       w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                               0.1012285362903763};
+  double v = 0.0;
+  for (int p = 0; p < pieces; p++) {
+    const double a = lo + (hi - lo) * p / pieces, b = lo + (hi - lo) * (p + 1) / pieces;
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    for (int q = 0; q < 4; q++) v += half * w[q] * (f(mid - half * x[q]) + f(mid + half * x[q]));
+  }
+  return v;
+}
+
+// the volume of the ball of radius a centred in the cube [-1, 1]^3, for sqrt 2 < a <
+// sqrt 3 (past the edges, not the corners): the integral over z of the area of the
+// disk of radius rho = sqrt(a^2 - z^2) within the square, the whole square where rho
+// >= sqrt 2, else the disk less its four segments beyond the sides (400 pieces)
+double ball_in_cube(double a)
+{
   auto area = [a](double z) {
     const double r2 = a * a - z * z, r = sqrt(r2);
     if (r2 >= 2.0) return 4.0;
     return M_PI * r2 - 4.0 * (r2 * acos(1.0 / r) - sqrt(r2 - 1.0));
   };
   const double zk = sqrt(a * a - 2.0);    // the disk fills the square for |z| < zk
-  const int pieces = 400;
-  double v = 2.0 * zk * 4.0;
-  for (int p = 0; p < pieces; p++) {
-    const double lo = zk + (1.0 - zk) * p / pieces, hi = zk + (1.0 - zk) * (p + 1) / pieces;
-    const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    for (int q = 0; q < 4; q++)
-      v += 2.0 * half * w[q] * (area(mid - half * x[q]) + area(mid + half * x[q]));
-  }
-  return v;
+  return 2.0 * zk * 4.0 + 2.0 * gauss_legendre(area, zk, 1.0, 400);
 }
 
 // the part of the ball of radius a beyond the planes n1.x = p1 and n2.x = p2
 // (n1.n2 = cos_angle), by slices normal to n1: at n1.x = s the disk of radius
 // sqrt(a^2 - s^2) beyond the chord where plane 2 cuts it, at distance q = (p2 - s cos) /
-// sin from the disk's centre (8-point Gauss-Legendre on 2000 pieces)
+// sin from the disk's centre (2000 pieces)
 double ball_beyond_two_planes(double a, double p1, double p2, double cos_angle)
 {
-  static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-                              0.9602898564975363},
-                      w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-                              0.1012285362903763};
   const double sin_angle = sqrt(1.0 - cos_angle * cos_angle);
   auto segment = [&](double s) {
     const double r2 = std::max(0.0, a * a - s * s), r = sqrt(r2);
@@ -99,15 +98,7 @@ double ball_beyond_two_planes(double a, double p1, double p2, double cos_angle)
     if (q <= -r) return M_PI * r2;
     return r2 * acos(q / r) - q * sqrt(r2 - q * q);
   };
-  const int pieces = 2000;
-  double v = 0.0;
-  for (int p = 0; p < pieces; p++) {
-    const double lo = p1 + (a - p1) * p / pieces, hi = p1 + (a - p1) * (p + 1) / pieces;
-    const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    for (int k = 0; k < 4; k++)
-      v += half * w[k] * (segment(mid - half * x[k]) + segment(mid + half * x[k]));
-  }
-  return v;
+  return gauss_legendre(segment, p1, a, 2000);
 }
 
 // two spheres (radii r1, r2, centre distance d along x) in a closed box, evaluated
