@@ -152,8 +152,10 @@ void FixSinterGrow::compute_cells()
       const int i = loop.pid();
       if (i < nlocal && (mask[i] & groupbit) && con.compute_cell(cell, loop)) {
         cell_volume[i] = cell.volume() / s3;
+        // voro++ keeps its vertices at twice their coordinates: max_radius_squared() is
+        // four times the farthest vertex's squared distance
         const double r = radius[i] * s;
-        cell_inside[i] = (cell.max_radius_squared() <= r * r) ? 1 : 0;
+        cell_inside[i] = (0.25 * cell.max_radius_squared() <= r * r) ? 1 : 0;
       }
     } while (loop.inc());
 }

@@ -15,7 +15,10 @@
 // - full (keyword full below 0.853): no contact sinters, pair or wall: the history is
 //   that of the same run without a sintering law (tau_s NULL), bit for bit;
 // - a run split in two, or continued from a restart file, between checks = one run; bad
-//   input ends in an ERROR naming it.
+//   input ends in an ERROR naming it;
+// - the geometric test: two spheres in a closed box of 2 x 1 x 1, whose cells are the
+//   boxes on either side of their radical plane, the first full once its cell lies
+//   inside its sphere, below V0 / V_cell = 1.
 
 #include "lammps_fixture.h"
 
@@ -207,6 +210,35 @@ TEST(VolumeRule, RunSplitOrRestartedIsOneRun)
   delete split;
   delete restarted;
   std::remove("volume_rule.restart");
+}
+
+// atom 1 at (0.5, 0.5, 0.5) with V0 = 0.8 (fix sinter/grow of group one), atom 2 at
+// (1.5, 0.5, 0.5) of radius 1 (not in the group), no integrator; atom 1 then set to
+// radius A. Its cell is the box [0, 1/2 + h] x [0, 1]^2, h = A^2 / 2 the distance of the
+// radical plane: V_cell = (1 + A^2) / 2, its farthest vertex the corner (0, 0, 0) at
+// sqrt(3) / 2 = 0.866 while A^2 / 4 + 1/2 < 3/4
+TEST(VolumeRule, ACellInsideItsSphereIsFull)
+{
+  constexpr double V0 = 0.8;
+  for (const double a : {0.9, 0.85}) {
+    auto *lmp = open_lammps();
+    cmds(lmp, {"units si", "atom_style sphere", "boundary f f f", "comm_modify vel yes",
+               "region box block 0 2 0 1 0 1", "create_box 1 box",
+               "create_atoms 1 single 0.5 0.5 0.5", "create_atoms 1 single 1.5 0.5 0.5",
+               "set atom 1 diameter " + num(2 * std::cbrt(3.0 * V0 / (4.0 * M_PI))),
+               "set atom 2 diameter 2.0", "set group all density 1.0", "pair_style granular",
+               "pair_coeff * * hooke 1.0 0.0 tangential linear_nohistory 0 0",
+               "neighbor 0.5 bin", "group one id 1", "fix grow one sinter/grow volume 1",
+               "set atom 1 diameter " + num(2 * a), "run 0 post no"});
+    const double fraction = V0 / (0.5 * (1.0 + a * a));
+    EXPECT_NEAR(eval(lmp, "f_grow[4]"), fraction, 1e-12) << "a = " << a;
+    EXPECT_LT(fraction, 1.0);
+    const bool inside = 0.75 <= a * a;
+    EXPECT_EQ(eval(lmp, "f_grow[5]"), inside ? 1.0 : 0.0)
+        << "a = " << a << ": the cell " << (inside ? "lies" : "does not lie")
+        << " inside the sphere";
+    delete lmp;
+  }
 }
 
 TEST(VolumeRule, BadInputIsNamed)
