@@ -6,7 +6,11 @@
 - both runs end quenched, at T_ref - C2 = 50 C;
 - the hotter hold sinters more; a hold sinters further;
 - conduction: the layer lags behind the base wall while heating, its top more
-  than its mean, the lag decays while holding, and the cooler layer sinters less.
+  than its mean, the lag decays while holding, and the cooler layer sinters less;
+- radii that grow (g110, volume rule): the conserved volume at the start is the
+  spheres' volume of the run with fixed radii (fix sinter/grow keeps 4/3 pi a0^3),
+  the radii grow through the hold and stay once quenched, and no particle fills its
+  cell at these small overlaps.
 usage: check_heating.py OUT
 """
 import os
@@ -71,6 +75,19 @@ end_lag = at(c110, p110.t_q, "T_stage_C") - at(c110, p110.t_q, "T_mean_C")
 check(end_lag < 0.5 * np.max(lag_mean), f"conduction: the lag decays while holding ({end_lag:.3g} K at the end)")
 xc = at(c110, p110.t_q, "x_over_rp")
 check(x0 < xc < xh, f"conduction: the cooler layer sinters less ({xc:.4f} < {xh:.4f})")
+
+g110, gv = read_run(f"{out}/g110.csv"), np.genfromtxt(f"{out}/g110_volume.csv", delimiter=",", names=True)
+f_g, f_s = g110["solid_fraction"][0], s110["sphere_volume_fraction"][0]
+check(abs(f_g - f_s) <= 2e-7 * f_s,
+      f"growth: the conserved volume (fix sinter/grow) is the spheres' at the start (fraction {f_g:.7f} vs {f_s:.7f})")
+a = g110["radius_over_a0"]
+hold = (g110["t_s"] >= p110.t_ramp) & (g110["t_s"] <= p110.t_q)
+quenched = g110["T_stage_C"] <= 50.0 + 1e-9
+check(np.all(np.diff(a[hold]) > 0.0) and a[-1] > 1.0,
+      f"growth: the radii grow while the layer sinters (a/a0 {a[0]:.8f} -> {a[-1]:.8f}, rising through the hold)")
+check(np.ptp(a[quenched]) <= 1e-8, f"growth: quenched radii stay (a/a0 range {np.ptp(a[quenched]):.2g})")
+check(np.max(gv["cell_fraction_max"]) < 1.0 and np.max(gv["full_share"]) == 0.0,
+      f"growth: no particle fills its cell (largest V0/V_cell {np.max(gv['cell_fraction_max']):.4f})")
 
 if failures:
     sys.exit(f"{len(failures)} check(s) failed")

@@ -19,14 +19,19 @@
 #   --mode M           stage (default: every particle at the stage temperature) or
 #                      conduction (heat flows from the base wall through the contacts)
 #   --heat-scale S     conduction: heat capacity x S (default 100, README.md)
-#   --name NAME        run name (default heating_T<T-hold>[_conduction])
+#   --model M          sinter (default: the radii stay fixed) or growth (radii that
+#                      grow at constant volume, fix sinter/grow: the modified Frenkel rate)
+#   --limit L          phi (default: every contact stops at phi r_p, the paper's) or
+#                      volume (a contact stops once a particle fills its Voronoi cell;
+#                      needs --model growth); examples/layer/README.md has both
+#   --name NAME        run name (default heating_T<T-hold>[_growth][_volume][_conduction])
 # Writes OUT/NAME.csv (the full protocol), OUT/NAME_hold<H>.csv (quench after H s),
 # OUT/log.NAME*, OUT/NAME.png (against time and temperature).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 lmp=$top/build/lmp out=$here/out packing=$top/examples/layer/out np=1 T_hold=110 hold=180
-natoms=2178 L=60e-6 seed=4271 branches="20 60" start=90 rate=0.25 quench_rate=5 mode=stage heat_scale=100 name=""
+natoms=2178 L=60e-6 seed=4271 branches="20 60" start=90 rate=0.25 quench_rate=5 mode=stage heat_scale=100 name="" model=sinter limit=phi
 while [ $# -gt 0 ]; do
   case "$1" in
     --lmp) lmp=$2; shift 2 ;;
@@ -44,6 +49,8 @@ while [ $# -gt 0 ]; do
     --quench-rate) quench_rate=$2; shift 2 ;;
     --mode) mode=$2; shift 2 ;;
     --heat-scale) heat_scale=$2; shift 2 ;;
+    --model) model=$2; shift 2 ;;
+    --limit) limit=$2; shift 2 ;;
     --name) name=$2; shift 2 ;;
     -h | --help) sed -n '2,/^set -euo/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;;
     --) shift; break ;;
@@ -51,6 +58,17 @@ while [ $# -gt 0 ]; do
   esac
 done
 case $mode in stage | conduction) ;; *) echo "ERROR: unknown --mode $mode (stage or conduction)" >&2; exit 2 ;; esac
+case $model in
+  sinter) model_vars=(-var growth no) ;;
+  growth) model_vars=(-var growth yes) ;;
+  *) echo "ERROR: unknown --model $model (sinter or growth)" >&2; exit 2 ;;
+esac
+case $limit in
+  phi) ;;
+  volume) [ "$model" = growth ] || { echo "ERROR: --limit volume needs radii that grow (--model growth)" >&2; exit 2; }
+    model_vars+=(-var limit volume) ;;
+  *) echo "ERROR: unknown --limit $limit (phi or volume)" >&2; exit 2 ;;
+esac
 nb=0
 for h in $branches; do
   awk -v h="$h" -v H="$hold" 'BEGIN {exit !(h > 0 && h < H)}' ||
@@ -61,6 +79,8 @@ done
 read -r h1 h2 _ <<< "$branches 1e9 1e9"
 if [ -z "$name" ]; then
   name=heating_T$T_hold
+  [ "$model" = sinter ] || name=${name}_$model
+  [ "$limit" = phi ] || name=${name}_$limit
   [ "$mode" = stage ] || name=${name}_$mode
 fi
 python=/usr/bin/python3
@@ -76,7 +96,7 @@ packing=$(cd "$packing" && pwd)
 cd "$out"
 common=(-var potentials "$top/potentials" -var mode "$mode" -var T_start "$(K "$start")"
   -var T_hold "$(K "$T_hold")" -var rate "$rate" -var quench_rate "$quench_rate"
-  -var heat_scale "$heat_scale")
+  -var heat_scale "$heat_scale" "${model_vars[@]}")
 echo "[heating] $name: $mode, $start -> $T_hold C at $rate K/s, hold $hold s, quench at" \
   "$quench_rate K/s, $np rank(s) -> $out/$name.csv (progress: thermo lines)"
 begin=$(date +%s)

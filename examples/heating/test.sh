@@ -3,7 +3,8 @@
 # 1 rank each): 105 -> 110 C and 100 -> 105 C at 0.25 K/s, 6 s hold, quench at
 # 5 K/s to 50 C, a quench branching off after 2 s of holding; the same 110 C
 # protocol with conduction from the base wall (heat capacity x 300, so that the
-# layer lags visibly); then the checks of check_heating.py and the bad settings.
+# layer lags visibly); the 110 C protocol with radii that grow and the volume rule;
+# then the checks of check_heating.py and the bad settings.
 # usage: test.sh LMP OUTDIR
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -16,6 +17,8 @@ bash "$here/run.sh" "${small[@]}" --T-hold 105 --start 100 --branches "" --name 
   -- -var every 1 -var thermo_every 5
 bash "$here/run.sh" "${small[@]}" --T-hold 110 --start 105 --branches "" --name c110 \
   --mode conduction --heat-scale 300 -- -var every 1 -var thermo_every 5
+bash "$here/run.sh" "${small[@]}" --T-hold 110 --start 105 --branches "" --name g110 \
+  --model growth --limit volume -- -var every 1 -var thermo_every 5 -var grow_every 2
 /usr/bin/python3 "$here/check_heating.py" "$out"
 
 # bad settings end in an ERROR that names them
@@ -30,6 +33,9 @@ done <<'CASES'
 -var phase later|ERROR: in.heating: phase must be all or quench
 -var T_hold 350|ERROR: in.heating: need T_start <= T_hold
 -var rate 0|ERROR: in.heating: need T_start <= T_hold
+-var growth maybe|ERROR: in.heating: growth must be yes or no
+-var limit volume|ERROR: in.heating: growth must be yes or no, limit phi or volume, and volume needs growth yes
+-var growth yes -var limit cap|ERROR: in.heating: growth must be yes or no, limit phi or volume
 CASES
 while IFS='|' read -r bad message; do
   if bash "$here/run.sh" "${small[@]}" $bad > "$out/bad.log" 2>&1; then
@@ -40,5 +46,8 @@ done <<'CASES'
 --mode hot|ERROR: unknown --mode hot
 --branches 7|ERROR: --branches: 7 must lie between 0 and --hold 6
 --branches 1 2 3|ERROR: unknown option 2
+--model fast|ERROR: unknown --model fast
+--limit volume|ERROR: --limit volume needs radii that grow
+--model growth --limit cap|ERROR: unknown --limit cap
 CASES
 echo "ok   bad heating settings end in an ERROR"

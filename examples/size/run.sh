@@ -18,6 +18,10 @@
 #   --sites N         indentation sites per layer, 1..3 (default 3)
 #   --hold S          hold time in s (default 60)
 #   --tc S            collision time in s (default 0.01; dt = tc / 25)
+#   --model M         sinter (default: the radii stay fixed) or growth (radii that grow
+#                     at constant volume during heating, fix sinter/grow)
+#   --limit L         phi (default, the paper's) or volume (a contact stops once a
+#                     particle fills its Voronoi cell; needs --model growth)
 # Writes OUT/size.csv (E_red per radius and temperature), OUT/figure3.png,
 # OUT/split.csv and OUT/split.png (surface-force and viscous parts at 105 and 110 C), and
 # per case OUT/rR/TT.csv (the heating run), OUT/rR/TT_siteK_fd.txt (force-depth).
@@ -26,11 +30,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 python=/usr/bin/python3
 lmp=$top/build/lmp out=$here/out jobs=$(nproc) radii="0.25 0.5 0.75 1.5 2"
-temps="90 95 100 105 110" natoms=1000 sites=3 hold=60 tc=0.01
+temps="90 95 100 105 110" natoms=1000 sites=3 hold=60 tc=0.01 model=sinter limit=phi
 if [ "${1:-}" = __job ]; then
   # a job of the stages below: the settings come from the main call
   job=1; shift
-  lmp=$SIZE_LMP out=$SIZE_OUT natoms=$SIZE_NATOMS hold=$SIZE_HOLD tc=$SIZE_TC
+  lmp=$SIZE_LMP out=$SIZE_OUT natoms=$SIZE_NATOMS hold=$SIZE_HOLD tc=$SIZE_TC model=$SIZE_MODEL limit=$SIZE_LIMIT
 else
   job=0
 fi
@@ -45,6 +49,8 @@ while [ $job = 0 ] && [ $# -gt 0 ]; do
     --sites) sites=$2; shift 2 ;;
     --hold) hold=$2; shift 2 ;;
     --tc) tc=$2; shift 2 ;;
+    --model) model=$2; shift 2 ;;
+    --limit) limit=$2; shift 2 ;;
     -h|--help) sed -n '2,/^set -e/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) echo "ERROR: run.sh: unknown option $1 (--help lists them)" >&2; exit 2 ;;
   esac
@@ -66,8 +72,9 @@ if [ $job = 1 ]; then
         -var L "$L" -var dt "$dt" -var restart deposit.restart
       echo "[size] r = $r um: deposited $natoms particles, box $L m ($(( $(date +%s) - t0 )) s)" ;;
     heat)
-      T=$3 extra=() name=T$3
-      if [ "${4:-}" = nosinter ]; then extra=(-var ps_tau1 1e30); name=T${3}_nosinter; fi
+      T=$3 extra=(-var growth no) name=T$3
+      [ "$model" = growth ] && extra=(-var growth yes -var limit "$limit")
+      if [ "${4:-}" = nosinter ]; then extra+=(-var ps_tau1 1e30); name=T${3}_nosinter; fi
       "$lmp" -in "$top/examples/heating/in.heating" -log "log.$name" -screen none \
         -var potentials "$top/potentials" -var params "$out/params/ps_${T}C_r${r}um.lmp" \
         -var restart deposit.restart -var name "$name" -var lateral fixed -var dt "$dt" \
@@ -95,9 +102,14 @@ fi
 [ -x "$lmp" ] || { echo "ERROR: run.sh: no LAMMPS binary $lmp (build it first, README.md)" >&2; exit 2; }
 case $lmp in */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac
 [ "$sites" -ge 1 ] && [ "$sites" -le 3 ] || { echo "ERROR: run.sh: --sites must be 1, 2 or 3" >&2; exit 2; }
+case $model/$limit in
+  sinter/phi | growth/phi | growth/volume) ;;
+  sinter/volume) echo "ERROR: run.sh: --limit volume needs radii that grow (--model growth)" >&2; exit 2 ;;
+  *) echo "ERROR: run.sh: --model sinter or growth, --limit phi or volume (got $model, $limit)" >&2; exit 2 ;;
+esac
 mkdir -p "$out/params"
 out=$(cd "$out" && pwd)
-export SIZE_LMP=$lmp SIZE_OUT=$out SIZE_NATOMS=$natoms SIZE_HOLD=$hold SIZE_TC=$tc
+export SIZE_LMP=$lmp SIZE_OUT=$out SIZE_NATOMS=$natoms SIZE_HOLD=$hold SIZE_TC=$tc SIZE_MODEL=$model SIZE_LIMIT=$limit
 start=$(date +%s)
 
 # parameter sets: one per radius and temperature (90 C also deposits the layer)

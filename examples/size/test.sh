@@ -31,6 +31,8 @@ while IFS='|' read -r bad message; do
 done <<'CASES'
 --sites 4|ERROR: run.sh: --sites must be 1, 2 or 3
 --bogus 1|ERROR: run.sh: unknown option --bogus
+--limit volume|ERROR: run.sh: --limit volume needs radii that grow (--model growth)
+--model fast|ERROR: run.sh: --model sinter or growth, --limit phi or volume (got fast, phi)
 --temps 40|must be above T_g - C2_g
 --radii -1|radius -1um: must be > 0
 CASES
