@@ -1290,6 +1290,57 @@ rows(
     conv_row("| t_c = 5 ms (dt / 2, mass / 4) |", CONV + "tc5ms_size.csv", CONV + "tc5ms_split.csv"),
 )
 
+# the fully sintered limit from volume, 0.25 um at 110 C (reference/volume/)
+SVOL = SREF + "volume/"
+SVOL_SIZE, SVOL_SPLIT = SVOL + "size.csv", SVOL + "split.csv"
+SVOL_RUN, SVOL_CELLS = SVOL + "r0.25/T110.csv", SVOL + "r0.25/T110_volume.csv"
+
+
+def own_thinning(rel):
+    """thickness change of a heating run since its start (%)"""
+    h = column(rel, "thickness_m")
+    return 100 * (h[-1] / h[0] - 1)
+
+
+def size_volume_row(label, size_rel, run_rel, solid):
+    figs = [lambda: sz(0.25, 110, "x_over_rp", size_rel), lambda: sz(0.25, 110, "deltap_over_rp", size_rel),
+            lambda: sz(0.25, 110, "coordination", size_rel), lambda: own_thinning(run_rel),
+            lambda: sz(0.25, 110, "sphere_volume_fraction", size_rel)]
+    if solid:
+        figs.append(lambda: sz(0.25, 110, "solid_fraction", size_rel))
+    figs += [lambda: sz(0.25, 110, "E_red_MPa", size_rel), lambda: sz(0.25, 110, "E_red_sd_MPa", size_rel),
+             lambda: sz(0.25, 110, "sites_carried", size_rel)]
+    return (label, *figs)
+
+
+rows(
+    S,
+    size_volume_row("| φ = 0.2 (the series) |", SIZE, SREF + "r0.25/T110.csv", False),
+    size_volume_row("| growth, volume rule |", SVOL_SIZE, SVOL_RUN, True),
+)
+claims(
+    S,
+    ("loses [[32.74]] % at 110 °C (below", lambda: -own_thinning(SVOL_RUN)),
+    ("viscous sintering adds [[0.190]] to the 0.25 µm film's neck area, against the surface forces' [[0.234]]",
+     lambda: sp(110, 0.25, "viscous_area", SVOL_SPLIT), lambda: sp(110, 0.25, "surface_area", SVOL_SPLIT)),
+    ("Surface forces take its contacts to [[0.959]] of φ r_p within seconds of the heating's start (the run "
+     "without viscous sintering, with growth; [[0.956]] with fixed radii)",
+     lambda: sp(110, 0.25, "dp_surface_over_phi", SVOL_SPLIT), lambda: sp(110, 0.25, "dp_surface_over_phi")),
+    ("sintering carries them on to δ_p/r_p [[0.462]] in the 60 s hold, and the neck area (x/r_p)² that it adds "
+     "is [[0.190]] against the surface forces' [[0.234]], a ratio of [[1.23]] where the capped series has [[80]].",
+     lambda: sz(0.25, 110, "deltap_over_rp", SVOL_SIZE), lambda: sp(110, 0.25, "viscous_area", SVOL_SPLIT),
+     lambda: sp(110, 0.25, "surface_area", SVOL_SPLIT), lambda: sp(110, 0.25, "ratio", SVOL_SPLIT),
+     lambda: sp(110, 0.25, "ratio")),
+    ("loses [[32.74]] % of its thickness ([[14.72]] % with the cap)",
+     lambda: -own_thinning(SVOL_RUN), lambda: -own_thinning(SREF + "r0.25/T110.csv")),
+    ("its E_red is [[1.68]] times the capped film's. Its radii grow by [[18.4]] % (a/a0 [[1.184]]).",
+     lambda: sz(0.25, 110, "E_red_MPa", SVOL_SIZE) / sz(0.25, 110, "E_red_MPa"),
+     lambda: 100 * (last(SVOL_RUN, "radius_over_a0") - 1), lambda: last(SVOL_RUN, "radius_over_a0")),
+    ("[[14.0]] % of its particles are full at the end, and the fullest cell has V0/V_cell = [[1.022]]",
+     lambda: 100 * last(SVOL_CELLS, "full_share"), lambda: last(SVOL_CELLS, "cell_fraction_max")),
+    ("and so is the solid fraction of [[0.861]]", lambda: sz(0.25, 110, "solid_fraction", SVOL_SIZE)),
+)
+
 # doc pages
 def transition(tau_s=666.0, tau_a=396000.0, n_a=3.0):
     """delta_p/r_p at which the adhesion-driven rate of a free pair falls to the viscous
