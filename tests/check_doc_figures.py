@@ -980,6 +980,67 @@ rows(
     *[series_row(T, h) for T in (90, 95, 100, 105, 110) for h in (20, 60, 180)],
 )
 
+# radii that grow and the limit from volume at 110 C (reference/volume/)
+HVOL = HEAT + "volume/"
+HVOL_SERIES = HVOL + "series.csv"
+HVOL_RUN = HVOL + "heating_T110_growth_volume.csv"
+LOG_HVOL = "examples/heating/log.18Dec26.heating_T110_growth_volume.g++.1"
+
+
+def vseries(hold, col):
+    return value(HVOL_SERIES, col, T_hold_C=110, hold_s=hold)
+
+
+def volume_series_row(label, rel, hold, solid):
+    figs = [lambda: value(rel, "x_over_rp", T_hold_C=110, hold_s=hold)]
+    figs.append(None if hold == 180 else (lambda: value(rel, "x_over_rp_110C_at_t_eq", T_hold_C=110, hold_s=hold)))
+    if hold == 180:    # no isothermal layer beyond 180 s: an empty cell
+        figs.pop()
+    figs += [lambda: value(rel, "deltap_over_rp", T_hold_C=110, hold_s=hold),
+             lambda: value(rel, "thickness_change_pct", T_hold_C=110, hold_s=hold)]
+    if solid:
+        figs.append(lambda: value(rel, "solid_fraction", T_hold_C=110, hold_s=hold))
+    figs.append(lambda: value(rel, "coordination", T_hold_C=110, hold_s=hold))
+    return (f"| {label} | {hold} |", *figs)
+
+
+def tts(rel, hold):
+    """how far the heated layer's x/r_p lies above the isothermal one at t_eq (%)"""
+    return 100 * (value(rel, "x_over_rp", T_hold_C=110, hold_s=hold)
+                  / value(rel, "x_over_rp_110C_at_t_eq", T_hold_C=110, hold_s=hold) - 1)
+
+
+def growth_over_capped(hold):
+    return 100 * (vseries(hold, "x_over_rp") / series(110, hold, "x_over_rp") - 1)
+
+
+rows(
+    H,
+    *[volume_series_row(label, rel, h, solid) for h in (20, 60, 180)
+      for label, rel, solid in (("φ = 0.2 (the series)", SERIES, False),
+                                ("growth, volume rule", HVOL_SERIES, True))],
+)
+claims(
+    H,
+    ("[[1.36]] million steps in [[62]] min of loop time on one rank", lambda: steps(LOG_HVOL) / 1e6,
+     lambda: minutes(loop_time(LOG_HVOL))),
+    ("x/r_p over the grown radius [[0.6]] and [[1.1]] % lower",
+     lambda: -growth_over_capped(20), lambda: -growth_over_capped(60)),
+    ("(δ_p/r_p [[0.2279]] against the capped [[0.1815]]) and the neck is [[10.6]] % larger; the fullest cell is "
+     "at V0/V_cell = [[0.939]] and no particle is full",
+     lambda: vseries(180, "deltap_over_rp"), lambda: series(110, 180, "deltap_over_rp"),
+     lambda: growth_over_capped(180), lambda: last(HVOL + "heating_T110_growth_volume_volume.csv", "cell_fraction_max")),
+    ("the heated layer's x/r_p is [[1.9]] and [[0.6]] % above the isothermal layer of the same law at t_eq (20 "
+     "and 60 s holds), as for the capped series ([[2.0]] and [[0.8]] %).",
+     lambda: tts(HVOL_SERIES, 20), lambda: tts(HVOL_SERIES, 60), lambda: tts(SERIES, 20), lambda: tts(SERIES, 60)),
+    ("The free layer loses [[11.63]] % of its thickness ([[11.09]] % with the cap) and [[9.69]] % of its width",
+     lambda: -vseries(180, "thickness_change_pct"), lambda: -series(110, 180, "thickness_change_pct"),
+     lambda: -100 * (last(HVOL_RUN, "box_width_m") / column(HVOL_RUN, "box_width_m")[0] - 1)),
+    ("(δ_p/r_p [[0.1815]] of 0.2 at its end)", lambda: series(110, 180, "deltap_over_rp")),
+    ("Their contacts stay below δ_p/r_p = [[0.0252]] (105 °C, 180 s)", lambda: series(105, 180, "deltap_over_rp")),
+    ("(the radius growth of necks of x/r_p ≤ [[0.16]])", lambda: series(105, 180, "x_over_rp")),
+)
+
 # indentation (examples/indentation)
 I = "examples/indentation/README.md"
 IREF = "examples/indentation/reference/"
