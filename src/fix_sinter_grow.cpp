@@ -94,7 +94,14 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "shared") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sinter/grow shared", error);
-      shared = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      const std::string value = arg[iarg + 1];
+      if (value == "all")
+        shared = 2;
+      else if (value == "yes" || value == "no" || value == "on" || value == "off" ||
+               value == "true" || value == "false" || value == "1" || value == "0")
+        shared = utils::logical(FLERR, value, false, lmp);
+      else
+        error->all(FLERR, "Fix sinter/grow shared {}: expected yes, no or all", value);
       iarg += 2;
     } else
       error->all(FLERR, "Unknown fix sinter/grow keyword {}: expected wall, volume, full or shared",
@@ -308,7 +315,7 @@ void FixSinterGrow::pre_force(int)
     if (!(mask[i] & groupbit)) continue;
     const int k = i * MAX_CONTACTS;
     const auto root = conserved_radius(a0[i], radius[i], ncontact[i], &cdist[k], &cradius[k],
-                                       shared ? &cdir[3 * k] : nullptr);
+                                       shared ? &cdir[3 * k] : nullptr, shared == 2);
     if (!root.converged && nroot_failed++ == 0)
       error->warning(FLERR,
                      "Fix sinter/grow: the radius of atom {} has no root or did not converge in "

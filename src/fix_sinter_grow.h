@@ -59,14 +59,23 @@ class FixSinterGrow : public Fix {
   // volume each two caps share, has the volume 4/3 pi a0^3 (fix_sinter_grow_caps.cpp):
   // contacts at centre distances d[k] with spheres of radii rj[k] (rj < 0: a plane at
   // distance d[k]) in the directions dir[3k..3k+2] (unit vectors; nullptr: caps alone)
+  // all: where three caps overlap pairwise, the volume to every order (exact_volume)
   static SinterRoot::Root conserved_radius(double a0, double a, int ncontacts, const double *d,
-                                           const double *rj, const double *dir);
+                                           const double *rj, const double *dir, bool all = false);
   // the part of a ball of radius a beyond two planes n1.x = p1 and n2.x = p2 (|p| < a,
   // n1.n2 = cos_angle), with its derivatives in a (planes fixed), p1 and p2
   struct DoubleCap {
     double volume, d_a, d_p1, d_p2;
   };
   static DoubleCap double_cap(double a, double p1, double p2, double cos_angle);
+  // the ball of radius a within the planes dir[3k..].x <= p[k] (k < ncontacts): the volume
+  // to every order (fix_sinter_grow_exact.cpp), dV/da at fixed planes and dV/dp[k] in
+  // d_p; volume < 0 where a plane passes through or beyond the centre
+  struct ExactVolume {
+    double volume, d_a;
+  };
+  static ExactVolume exact_volume(double a, int ncontacts, const double *p, const double *dir,
+                                  double *d_p);
 
   // the volume rule (keyword volume N, fix_sinter_grow_volume.cpp): of each atom, owned
   // and ghost, V0 / V_cell in the radical Voronoi tessellation of the last check (every
@@ -103,7 +112,7 @@ class FixSinterGrow : public Fix {
   int checked;                        // fractions known (a check or a restart file)
   int full_given;                     // keyword full given
   bigint ncells_empty;                // atoms without a cell, summed over checks
-  int shared;                         // the volume two caps share added back (keyword shared)
+  int shared;    // keyword shared: 0 no, 1 yes (pairs of caps), 2 all (every order)
   void add_volume_rule();
   void init_volume_rule();
   void compute_cells();

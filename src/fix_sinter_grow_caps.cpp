@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
@@ -174,7 +175,7 @@ FixSinterGrow::DoubleCap FixSinterGrow::double_cap(double a, double p1, double p
 
 SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int ncontacts,
                                                  const double *d, const double *rj,
-                                                 const double *dir)
+                                                 const double *dir, bool all)
 {
   const double a03 = a0 * a0 * a0;
   constexpr double TO_CUBE = 3.0 / (4.0 * MY_PI);    // a volume in units of a^3
@@ -222,6 +223,8 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
       if (sin_half[k] < 0.0) sin_half[k] = sqrt(std::max(0.0, 1.0 - cos_half[k] * cos_half[k]));
       return sin_half[k];
     };
+    uint64_t meets[MAX_CONTACTS] = {0};    // the caps each cap meets
+    bool triple = false;
     for (int k = 1; k < ncontacts; k++) {
       if (h[k] <= 0.0) continue;
       const double *nk = &dir[3 * k];
@@ -237,7 +240,22 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
         if (w.volume <= 0.0) continue;
         ws += TO_CUBE * w.volume;
         dws += TO_CUBE * (w.d_a + w.d_p1 * dpda[j] + w.d_p2 * dpda[k]);
+        if (meets[j] & meets[k]) triple = true;    // a third cap meets both
+        meets[j] |= uint64_t(1) << k;
+        meets[k] |= uint64_t(1) << j;
       }
+    }
+    // every order (shared all) where three caps meet pairwise: the exact volume less
+    // the caps' (a point beyond three planes is possible only there)
+    if (all && triple) {
+      double p[MAX_CONTACTS], d_p[MAX_CONTACTS];
+      for (int k = 0; k < ncontacts; k++) p[k] = r - h[k];
+      const auto v = exact_volume(r, ncontacts, p, dir, d_p);
+      if (v.volume < 0.0) return;    // a plane through the centre: the second order
+      double dv = v.d_a;
+      for (int k = 0; k < ncontacts; k++) dv += d_p[k] * dpda[k];
+      ws = TO_CUBE * v.volume - (caps(r, df) + a03);
+      dws = TO_CUBE * dv - df;
     }
   };
   // -f and -f' with the shared volumes linearised about rs: decreasing, as the root

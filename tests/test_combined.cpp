@@ -532,7 +532,7 @@ TEST(Grow, BadInputIsAnError)
   for (const Bad &b : {
            Bad{ok, "fix g all sinter/grow speed 2", "Unknown fix sinter/grow keyword speed"},
            Bad{ok, "fix g all sinter/grow wall", "fix sinter/grow wall"},
-           Bad{ok, "fix g all sinter/grow shared maybe", "Expected boolean parameter"},
+           Bad{ok, "fix g all sinter/grow shared maybe", "shared maybe: expected yes, no or all"},
            Bad{ok, "fix g all sinter/grow shared", "fix sinter/grow shared"},
            Bad{with({"fix g all sinter/grow wall nowall"}), "run 1",
                "wall fix ID nowall does not exist"},

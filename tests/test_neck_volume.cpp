@@ -26,7 +26,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <string>
 #include <vector>
 
@@ -99,6 +101,56 @@ double ball_beyond_two_planes(double a, double p1, double p2, double cos_angle)
     return r2 * acos(q / r) - q * sqrt(r2 - q * q);
   };
   return gauss_legendre(segment, p1, a, 2000);
+}
+
+// the ball of radius a within the box [x0, x1] x [y0, y1] x [z0, z1] (about the centre),
+// by slices in z of the disk within the rectangle, each by slices in x of its chords within
+// [y0, y1]; both integrals split where their integrands have kinks and taken in the
+// angle (x = r sin t), so that Gauss-Legendre converges fast
+double ball_in_box(double a, const double *lo, const double *hi)
+{
+  auto split = [](double lo_, double hi_, std::vector<double> cuts, auto f) {
+    cuts.push_back(lo_);
+    cuts.push_back(hi_);
+    std::sort(cuts.begin(), cuts.end());
+    double v = 0.0;
+    for (size_t k = 0; k + 1 < cuts.size(); k++) {
+      const double u = std::max(cuts[k], lo_), w = std::min(cuts[k + 1], hi_);
+      if (w > u) v += gauss_legendre(f, u, w, 256);
+    }
+    return v;
+  };
+  // the disk of radius r within the rectangle, in the angle t of x = r sin t
+  auto disk_area = [&](double r) {
+    if (r <= 0.0) return 0.0;
+    auto chord = [&](double t) {
+      const double x = r * sin(t), sy = r * cos(t);
+      return std::max(0.0, std::min(hi[1], sy) - std::max(lo[1], -sy)) * r * cos(t);
+    };
+    std::vector<double> cuts;
+    for (double y : {lo[1], hi[1]})
+      if (std::fabs(y) < r) {
+        const double t = acos(std::fabs(y) / r);
+        cuts.push_back(t);
+        cuts.push_back(-t);
+      }
+    const double t0 = asin(std::max(-1.0, std::min(1.0, lo[0] / r)));
+    const double t1 = asin(std::max(-1.0, std::min(1.0, hi[0] / r)));
+    return split(t0, t1, cuts, chord);
+  };
+  auto slice = [&](double t) { return disk_area(a * cos(t)) * a * cos(t); };
+  std::vector<double> cuts;
+  for (double x : {lo[0], hi[0], 0.0})
+    for (double y : {lo[1], hi[1], 0.0}) {
+      const double r = sqrt(x * x + y * y);
+      if (r < a && r > 0.0) {
+        cuts.push_back(acos(r / a));
+        cuts.push_back(-acos(r / a));
+      }
+    }
+  const double t0 = asin(std::max(-1.0, std::min(1.0, lo[2] / a)));
+  const double t1 = asin(std::max(-1.0, std::min(1.0, hi[2] / a)));
+  return split(t0, t1, cuts, slice);
 }
 
 // two spheres (radii r1, r2, centre distance d along x) in a closed box, evaluated
@@ -288,6 +340,101 @@ TEST(SharedCaps, ClosedFormsAndDerivatives)
     }
   }
   report("shared caps: max deviation of the derivatives from central differences", dworst);
+}
+
+// the volume to every order (shared all): the ball within the planes, against the
+// closed forms with no plane, one, and two (the second order is exact there), against
+// the box of slices (ball_in_box) where three or more caps overlap, a cube inside the
+// ball, and its derivatives against central differences
+TEST(ExactVolume, BallWithinPlanes)
+{
+  const double ball = 4.0 / 3.0 * M_PI;
+  double dp[8], worst = 0.0;
+  auto exact = [&](double a, std::vector<double> p, std::vector<double> n) {
+    const int m = static_cast<int>(p.size());
+    return FixSinterGrow::exact_volume(a, m, p.data(), n.data(), dp);
+  };
+  auto check = [&](double got, double expected, double tol, const std::string &what) {
+    worst = std::max(worst, std::fabs(got - expected));
+    EXPECT_NEAR(got, expected, tol) << what;
+  };
+  check(exact(1.3, {}, {}).volume, ball * 1.3 * 1.3 * 1.3, 1e-13, "no plane");
+  check(exact(1.0, {0.4}, {0, 0, 1}).volume, ball - cap_volume(1.0, 0.6), 1e-14, "one plane");
+  // two planes: the caps and their shared part (double_cap, checked against slices above)
+  const double u = 1.0 / sqrt(2.0);
+  for (double c : {0.4, -0.1, 0.6, -0.7}) {
+    const double s = sqrt(1.0 - c * c);
+    const auto v = exact(1.0, {0.3, 0.5}, {1, 0, 0, c, s, 0});
+    check(v.volume,
+          ball - cap_volume(1.0, 0.7) - cap_volume(1.0, 0.5) +
+              FixSinterGrow::double_cap(1.0, 0.3, 0.5, c).volume,
+          1e-13, "two planes, cos " + std::to_string(c));
+  }
+  (void) u;
+  // boxes: six planes, the corners of some inside the ball (points beyond three planes)
+  struct Box {
+    double a, lo[3], hi[3];
+  };
+  double bworst = 0.0;
+  for (const Box &b : {Box{1.75, {-0.9, -1.0, -1.05}, {1.1, 0.95, 1.2}},
+                       Box{1.5, {-1, -1, -1}, {1, 1, 1}}, Box{1.2, {-0.8, -1.1, -0.7}, {0.9, 0.6, 1.3}},
+                       Box{1.0, {-0.3, -2, -2}, {0.5, 0.6, 0.7}}}) {
+    const auto v = exact(b.a, {-b.lo[0], b.hi[0], -b.lo[1], b.hi[1], -b.lo[2], b.hi[2]},
+                         {-1, 0, 0, 1, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, -1, 0, 0, 1});
+    const double ref = ball_in_box(b.a, b.lo, b.hi);
+    bworst = std::max(bworst, std::fabs(v.volume - ref));
+    EXPECT_NEAR(v.volume, ref, 1e-10) << "box at a = " << b.a;
+  }
+  report("exact volume: ball within a box, against slices", bworst);
+  // a cube inside the ball: the cube
+  check(exact(1.8, {1, 1, 1, 1, 1, 1}, {-1, 0, 0, 1, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, -1, 0, 0, 1})
+            .volume,
+        8.0, 1e-13, "cube inside the ball");
+  report("exact volume: max deviation from the closed forms", worst);
+
+  // derivatives: d/da at fixed planes and d/dp_k against central differences, for a
+  // box and for five planes in general directions
+  const std::vector<double> pk = {0.8, 0.9, 0.7, 1.0, 0.75};
+  std::vector<double> nk;
+  for (const double *d : {(const double[3]){1, 0.2, 0.1}, (const double[3]){-0.3, 1, 0.2},
+                          (const double[3]){0.1, -0.4, -1}, (const double[3]){-1, -0.5, 0.3},
+                          (const double[3]){0.2, 0.3, 1}}) {
+    const double l = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (int k = 0; k < 3; k++) nk.push_back(d[k] / l);
+  }
+  const double a = 1.15, e = 1e-6;
+  double dpk[5];
+  const auto v = FixSinterGrow::exact_volume(a, 5, pk.data(), nk.data(), dpk);
+  auto vol = [&](double r, const std::vector<double> &p) {
+    double scratch[5];
+    return FixSinterGrow::exact_volume(r, 5, p.data(), nk.data(), scratch).volume;
+  };
+  double dworst = std::fabs(v.d_a - (vol(a + e, pk) - vol(a - e, pk)) / (2 * e));
+  EXPECT_NEAR(v.d_a, (vol(a + e, pk) - vol(a - e, pk)) / (2 * e), 1e-7);
+  for (int k = 0; k < 5; k++) {
+    auto plus = pk, minus = pk;
+    plus[k] += e;
+    minus[k] -= e;
+    const double fd = (vol(a, plus) - vol(a, minus)) / (2 * e);
+    dworst = std::max(dworst, std::fabs(dpk[k] - fd));
+    EXPECT_NEAR(dpk[k], fd, 1e-7) << "plane " << k;
+  }
+  report("exact volume: max deviation of the derivatives from central differences", dworst);
+
+  // the radius that keeps the volume of a sphere in a box of six walls past some of its
+  // corners (shared all) is the one whose ball within the box has that volume (slices)
+  const double lo[3] = {-0.9, -1.0, -1.05}, hi[3] = {1.1, 0.95, 1.2};
+  const double d[6] = {0.9, 1.1, 1.0, 0.95, 1.05, 1.2}, rj[6] = {-1, -1, -1, -1, -1, -1};
+  const double dir[18] = {-1, 0, 0, 1, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, -1, 0, 0, 1};
+  const double target = 1.75;    // two of its corners within it, at 1.678 and 1.707
+  const double a0 = std::cbrt(3.0 * ball_in_box(target, lo, hi) / (4.0 * M_PI));
+  const auto all = FixSinterGrow::conserved_radius(a0, a0, 6, d, rj, dir, true);
+  EXPECT_TRUE(all.converged);
+  report("shared all: radius in a box past its corners - the slices' radius", all.x - target);
+  EXPECT_NEAR(all.x, target, 1e-10);
+  const auto pairs = FixSinterGrow::conserved_radius(a0, a0, 6, d, rj, dir, false);
+  report("shared yes (pairs of caps) there: radius - the slices' radius", pairs.x - target);
+  EXPECT_GT(std::fabs(pairs.x - target), 1e3 * 1e-10) << "the second order errs beyond three planes";
 }
 
 // a sphere in a cube of six walls at distance 1, grown past the edges: the radius that

@@ -176,38 +176,43 @@ TEST(Parallel, VolumeRuleOnAllRanksMatchesOneRank)
 TEST(Parallel, SharedCapVolumesOnAllRanksMatchOneRank)
 {
   const double s = 1.62, period = 7 * s;
-  auto run = [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
-    auto *lmp = open_lammps(comm);
-    std::vector<std::string> c = {"units si",
-                                  "atom_style sphere",
-                                  "newton " + newton,
-                                  "boundary p p p",
-                                  "processors " + procs,
-                                  "comm_modify vel yes",
-                                  "region box block 0 " + num(period) + " 0 " + num(period) +
-                                      " 0 " + num(period),
-                                  "create_box 1 box"};
-    for (int k = 0; k < 7; k++)
-      for (int j = 0; j < 7; j++)
-        for (int i = 0; i < 7; i++)
-          c.push_back("create_atoms 1 single " + num(s * i) + " " + num(s * j) + " " + num(s * k) +
-                      " units box");
-    const std::string law = "sinter/combined 100 5 1000 50 0.3 1 1 20 1 30 3 1 damping velocity "
-                            "tangential linear_history 40 0.5 0.5";
-    c.insert(c.end(),
-             {"displace_atoms all random 0.02 0.02 0.02 4271 units box",
-              "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
-              "pair_coeff * * " + law, "neighbor 1.0 bin", "timestep 0.001",
-              "fix grow all sinter/grow", "compute neck all neck/radius", "run 300"});
-    cmds(lmp, c);
-    Result r = collect(lmp);
-    r.grown = eval(lmp, "f_grow[2]");
-    delete lmp;
-    return r;
-  };
-  const Result on1 = expect_ranks_match_one(run, "shared cap volumes");
-  report("shared cap volumes: largest a/a0 (1 rank)", on1.grown);
-  EXPECT_GT(on1.grown, s / sqrt(2.0)) << "grown past the cells' edges";
+  // shared yes: the pairs of caps; all: every order where three caps meet (the caps of a
+  // cell's three faces at one corner meet pairwise along its edges)
+  for (const std::string shared : {"yes", "all"}) {
+    auto run = [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
+      auto *lmp = open_lammps(comm);
+      std::vector<std::string> c = {"units si",
+                                    "atom_style sphere",
+                                    "newton " + newton,
+                                    "boundary p p p",
+                                    "processors " + procs,
+                                    "comm_modify vel yes",
+                                    "region box block 0 " + num(period) + " 0 " + num(period) +
+                                        " 0 " + num(period),
+                                    "create_box 1 box"};
+      for (int k = 0; k < 7; k++)
+        for (int j = 0; j < 7; j++)
+          for (int i = 0; i < 7; i++)
+            c.push_back("create_atoms 1 single " + num(s * i) + " " + num(s * j) + " " +
+                        num(s * k) + " units box");
+      const std::string law = "sinter/combined 100 5 1000 50 0.3 1 1 20 1 30 3 1 damping velocity "
+                              "tangential linear_history 40 0.5 0.5";
+      c.insert(c.end(),
+               {"displace_atoms all random 0.02 0.02 0.02 4271 units box",
+                "set group all diameter 2.0", "set group all density 1.0", "pair_style granular",
+                "pair_coeff * * " + law, "neighbor 1.0 bin", "timestep 0.001",
+                "fix grow all sinter/grow shared " + shared, "compute neck all neck/radius",
+                "run 300"});
+      cmds(lmp, c);
+      Result r = collect(lmp);
+      r.grown = eval(lmp, "f_grow[2]");
+      delete lmp;
+      return r;
+    };
+    const Result on1 = expect_ranks_match_one(run, "shared cap volumes, shared " + shared);
+    report("shared cap volumes, shared " + shared + ": largest a/a0 (1 rank)", on1.grown);
+    EXPECT_GT(on1.grown, s / sqrt(2.0)) << "grown past the cells' edges";
+  }
 }
 
 // hot necks that flow (tangential and rolling neck/viscous) in place of the friction
