@@ -62,7 +62,7 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), store(nullptr), list(nullptr), xbuild(nullptr), rbuild(nullptr), nmax(0),
     nforced(0), natoms0(0), nroot_failed(0), volume_every(0), full_fraction(1.0), fraction(nullptr),
     comm_fraction(0), fraction_max(0.0), full_share(0.0), checked(0), full_given(0),
-    ncells_empty(0), shared(1)
+    ncells_empty(0), shared(1), relax_time(0.0)
 {
   Granular_NS::GranSubModNormalSinter::cite(lmp);
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -91,6 +91,13 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
             FLERR,
             "Fix sinter/grow full {}: the solid fraction of a full particle must be in (0,1]",
             arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "relax") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sinter/grow relax", error);
+      relax_time = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (relax_time < 0.0)
+        error->all(FLERR, "Fix sinter/grow relax {}: the relaxation time must be >= 0",
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "shared") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sinter/grow shared", error);
@@ -323,7 +330,10 @@ void FixSinterGrow::pre_force(int)
                      "reported{}",
                      atom->tag[i], SinterRoot::MAX_ITERATIONS, root.x,
                      Granular_NS::GranSubModNormalSinter::rank_suffix(comm->me));
-    radius[i] = root.x;
+    // relax T: the radius approaches its root with the time constant T, exactly over
+    // a step (T = 0: the root)
+    radius[i] = (relax_time > 0.0) ? root.x + (radius[i] - root.x) * exp(-update->dt / relax_time)
+                                   : root.x;
     // pair granular sets the neighbour cutoff (bins, stencils, ghosts) from the radii
     // at the start of a run: a contact of two grown spheres lies within it while
     // 2 a <= cutneighmax, i.e. while the growth in a run stays below half the skin

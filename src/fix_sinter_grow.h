@@ -112,7 +112,8 @@ class FixSinterGrow : public Fix {
   int checked;                        // fractions known (a check or a restart file)
   int full_given;                     // keyword full given
   bigint ncells_empty;                // atoms without a cell, summed over checks
-  int shared;    // keyword shared: 0 no, 1 yes (pairs of caps), 2 all (every order)
+  int shared;           // keyword shared: 0 no, 1 yes (pairs of caps), 2 all (every order)
+  double relax_time;    // keyword relax: time constant of the radius' approach to its root
   void add_volume_rule();
   void init_volume_rule();
   void compute_cells();

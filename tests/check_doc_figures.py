@@ -1680,6 +1680,14 @@ claims(
      lambda: nvc("viscous GranSubModNormalSinter::calculate_contact_radius") / 1e6),
 )
 
+RSTEPS = LAYER + "layer500_tau66_radius_steps.csv"
+claims(
+    "doc/fix_sinter_grow.rst",
+    ("radii move by up to [[9.0e-4]] of themselves per step (median [[6.9e-5]]), against at most [[2.9e-6]] at 40 s",
+     lambda: value(RSTEPS, "da_over_a_max", t_s=60), lambda: value(RSTEPS, "da_over_a_median", t_s=60),
+     lambda: value(RSTEPS, "da_over_a_max", t_s=40)),
+)
+
 
 def main():
     docs, raw = {}, {}

@@ -427,6 +427,46 @@ TEST(Grow, WallContactIsTheMirrorPair)
   delete lmp;
 }
 
+// relax T: a sphere held on a wall (distance 0.8, no time integration) approaches the
+// radius whose volume less the wall's cap is that of its start, a* (bisection), as
+// a* + (1 - a*) exp(-t / T) after each step; relax 0 (the default) is a* at once
+TEST(Grow, RelaxApproachesTheRootExponentially)
+{
+  auto excess = [](double a) {
+    const double h = a - 0.8;
+    return a * a * a - 1.0 - 0.25 * h * h * (3.0 * a - h);
+  };
+  double lo = 1.0, hi = 1.5;
+  for (int it = 0; it < 200; it++) {
+    const double mid = 0.5 * (lo + hi);
+    (excess(mid) < 0.0 ? lo : hi) = mid;
+  }
+  const double root = 0.5 * (lo + hi), T = 10 * DT;
+  for (const double relax : {0.0, T}) {
+    auto *lmp = open_lammps();
+    cmds(lmp, closed_box("-4 4 -4 4 -4 4"));
+    cmds(lmp, {"create_atoms 1 single 0 0 -2.2", "set group all diameter 2.0",
+               "set group all density 1.0", "pair_style granular",
+               "pair_coeff * * " + combined("5000", 1, "30000", 3, 1),
+               "fix w all wall/gran granular " + combined("5000", 1, "30000", 3, 1, 2 * ETA) +
+                   " zplane -3 NULL contacts",
+               "fix grow all sinter/grow wall w relax " + num(relax), "neighbor 0.5 bin",
+               "timestep " + num(DT), "thermo_style custom step f_grow", "thermo 1000000000"});
+    double worst = 0.0;
+    for (int n = 1; n <= 30; n++) {
+      cmd(lmp, "run 1 post no");
+      const double a = gather(lmp, "radius", 1)[0];
+      const double expected =
+          (relax > 0.0) ? root + (1.0 - root) * std::exp(-n * DT / relax) : root;
+      worst = std::max(worst, std::fabs(a - expected));
+      EXPECT_NEAR(a, expected, 1e-13) << "relax " << relax << ", step " << n;
+    }
+    report(std::string(relax > 0.0 ? "relax 10 dt" : "relax 0") + ": radius - closed form, over 30 steps",
+           worst);
+    delete lmp;
+  }
+}
+
 // restart: the radii are in the restart file, a0 in the fix's storage; a run split by
 // write_restart / read_restart continues exactly; run 0 changes no radius
 TEST(Grow, RestartContinuesTheRun)
@@ -534,6 +574,8 @@ TEST(Grow, BadInputIsAnError)
            Bad{ok, "fix g all sinter/grow wall", "fix sinter/grow wall"},
            Bad{ok, "fix g all sinter/grow shared maybe", "shared maybe: expected yes, no or all"},
            Bad{ok, "fix g all sinter/grow shared", "fix sinter/grow shared"},
+           Bad{ok, "fix g all sinter/grow relax -1", "relaxation time must be >= 0"},
+           Bad{ok, "fix g all sinter/grow relax", "fix sinter/grow relax"},
            Bad{with({"fix g all sinter/grow wall nowall"}), "run 1",
                "wall fix ID nowall does not exist"},
            Bad{with({"fix g all sinter/grow wall 1"}), "run 1",
