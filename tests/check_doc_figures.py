@@ -226,6 +226,8 @@ S500F = LAYER + "layer500_tau66_free_volume.csv"
 S500F_CELLS = LAYER + "layer500_tau66_free_volume_volume.csv"
 S500C = LAYER + "layer500_tau66_free_caps_alone.csv"
 S500K = LAYER + "layer500_tau66_from36s_"    # + free, fixed, full95, dt1, shared
+S500X = LAYER + "layer500_tau66_from40s_"    # + all, relax (and _volume)
+RSTEPS = LAYER + "layer500_tau66_radius_steps.csv"
 S500H = LAYER + "layer500_tau66_held_volume.csv"
 S500HC = LAYER + "layer500_tau66_held_caps_alone.csv"
 S500H_CELLS = LAYER + "layer500_tau66_held_volume_volume.csv"
@@ -1614,6 +1616,18 @@ claims(
      lambda: next(t for t, f in zip(column(S500H_CELLS, "t_s"), column(S500H_CELLS, "full_share")) if f > 0),
      lambda: 100 * column(S500H_CELLS, "full_share")[-1], lambda: column(S500H_CELLS, "t_s")[-1],
      lambda: peak(S500H_CELLS, "cell_fraction_max")),
+    ("the fullest cell stays below 1 longer\n    ([[0.99983]] at [[50]] s, against [[1.00117]] with the second order), but the stresses jump\n"
+     "    all the same and the halt stops the run at [[57.5]] s",
+     lambda: at(S500X + "all_volume.csv", 10, "cell_fraction_max"), lambda: 40 + 10,
+     lambda: at(S500F_CELLS, 50, "cell_fraction_max"), lambda: 40 + column(S500X + "all.csv", "t_s")[-1]),
+    ("its in-plane stress at most [[19.6]] Pa from [[53]] s to [[65]] s ([[8.68]] kPa in\n    the run itself), its solid "
+     "fraction [[0.994]] at [[65]] s.",
+     lambda: max(abs(v) for t, v in zip(column(S500X + "relax.csv", "t_s"), column(S500X + "relax.csv", "stress_inplane_pa"))
+                 if t >= 13), lambda: 53, lambda: 40 + column(S500X + "relax.csv", "t_s")[-1],
+     lambda: max(abs(v) for t, v in zip(column(S500F, "t_s"), column(S500F, "stress_inplane_pa")) if t >= 53) / 1e3,
+     lambda: column(S500X + "relax.csv", "solid_fraction")[-1], lambda: 40 + column(S500X + "relax.csv", "t_s")[-1]),
+    ("by up to [[2.9e-6]] of themselves at [[40]] s and [[9.0e-4]] at\n  [[60]] s",
+     lambda: value(RSTEPS, "da_over_a_max", t_s=40), lambda: 40, lambda: value(RSTEPS, "da_over_a_max", t_s=60), lambda: 60),
     ("`reference/layer500_tau66_held_caps_alone.csv`: −[[34.49]] % at [[50]] s, −[[28.63]] % at [[80]] s)",
      lambda: -thickness_change(S500HC, 50), lambda: 50, lambda: -thickness_change(S500HC, 80),
      lambda: column(S500HC, "t_s")[-1]),
@@ -1680,7 +1694,6 @@ claims(
      lambda: nvc("viscous GranSubModNormalSinter::calculate_contact_radius") / 1e6),
 )
 
-RSTEPS = LAYER + "layer500_tau66_radius_steps.csv"
 claims(
     "doc/fix_sinter_grow.rst",
     ("radii move by up to [[9.0e-4]] of themselves per step (median [[6.9e-5]]), against at most [[2.9e-6]] at 40 s",
