@@ -186,8 +186,14 @@ FixSinterGrow::ExactVolume FixSinterGrow::exact_volume(double a, int ncontacts, 
     const double sign = (q < 0.0) ? -1.0 : 1.0;    // vertices clockwise: reverse
     q *= sign;
     for (double &x : nn) x *= sign;
-    // plane coordinates about the foot q n: e1 along the first edge, e2 = n x e1
-    double e1[3] = {xv[3 * idx[1]] - v0[0], xv[3 * idx[1] + 1] - v0[1], xv[3 * idx[1] + 2] - v0[2]};
+    // plane coordinates about the foot q n: e1 normal to n and to the axis n leans on
+    // least, e2 = n x e1
+    const int k0 = (fabs(nn[0]) <= fabs(nn[1]) && fabs(nn[0]) <= fabs(nn[2])) ? 0
+        : (fabs(nn[1]) <= fabs(nn[2]))                                        ? 1
+                                                                              : 2;
+    double e1[3] = {0.0, 0.0, 0.0};
+    e1[(k0 + 1) % 3] = nn[(k0 + 2) % 3];
+    e1[(k0 + 2) % 3] = -nn[(k0 + 1) % 3];
     const double l1 = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
     for (double &x : e1) x /= l1;
     const double e2[3] = {nn[1] * e1[2] - nn[2] * e1[1], nn[2] * e1[0] - nn[0] * e1[2],
