@@ -227,6 +227,17 @@ S500F_CELLS = LAYER + "layer500_tau66_free_volume_volume.csv"
 S500C = LAYER + "layer500_tau66_free_caps_alone.csv"
 S500K = LAYER + "layer500_tau66_from36s_"    # + free, fixed, full95, dt1, shared
 S500X = LAYER + "layer500_tau66_from40s_"    # + all, relax (and _volume)
+T33 = LAYER + "layer500_tau33_relax_volume.csv"    # tau_s = 33.3 s to 5 tau_s, relax 0.01 s
+T33N = LAYER + "layer500_tau33_free_volume.csv"    # the same without relax
+LOG_T33 = "examples/layer/log.18Dec26.layer500_tau33_relax.g++.1"
+
+
+def first_above(rel, col, value):
+    return next(t for t, v in zip(column(rel, "t_s"), column(rel, col)) if v > value)
+
+
+def max_after(rel, col, t0):
+    return max(abs(v) for t, v in zip(column(rel, "t_s"), column(rel, col)) if t >= t0)
 RSTEPS = LAYER + "layer500_tau66_radius_steps.csv"
 S500H = LAYER + "layer500_tau66_held_volume.csv"
 S500HC = LAYER + "layer500_tau66_held_caps_alone.csv"
@@ -1628,6 +1639,31 @@ claims(
      lambda: column(S500X + "relax.csv", "solid_fraction")[-1], lambda: 40 + column(S500X + "relax.csv", "t_s")[-1]),
     ("by up to [[2.9e-6]] of themselves at [[40]] s and [[9.0e-4]] at\n  [[60]] s",
      lambda: value(RSTEPS, "da_over_a_max", t_s=40), lambda: 40, lambda: value(RSTEPS, "da_over_a_max", t_s=60), lambda: 60),
+    ("[[832 500]] steps in [[55]] min of loop time on one rank", lambda: steps(LOG_T33), lambda: minutes(loop_time(LOG_T33))),
+    ("The solid fraction passes\n  0.9 at [[17]] s ([[0.51]] τ_s) and is [[0.99732]] at [[166.5]] s ([[5]] τ_s); the thickness has fallen by\n"
+     "  [[22.72]] % and the width by [[13.84]] %",
+     lambda: first_above(T33, "solid_fraction", 0.9), lambda: first_above(T33, "solid_fraction", 0.9) / 33.3,
+     lambda: thermo(LOG_T33, -1)["v_solid_fraction"][-1], lambda: thermo(LOG_T33, -1)["Time"][-1],
+     lambda: thermo(LOG_T33, -1)["Time"][-1] / 33.3,
+     lambda: -100 * (column(T33, "thickness_m")[-1] / at(T33, 0, "thickness_m") - 1),
+     lambda: -100 * (column(T33, "box_width_m")[-1] / at(T33, 0, "box_width_m") - 1)),
+    ("the in-plane stress stays\n  below [[25.1]] Pa from 1 τ_s on (normal: [[217]] Pa)",
+     lambda: max_after(T33, "stress_inplane_pa", 33.3), lambda: max_after(T33, "stress_normal_pa", 33.3)),
+    ("The fullest cell rises to\n  V0/V_cell = [[1.0165]], with [[37.2]] % of the particles full",
+     lambda: peak(T33 .replace(".csv", "_volume.csv"), "cell_fraction_max"),
+     lambda: 100 * column(T33.replace(".csv", "_volume.csv"), "full_share")[-1]),
+    ("has the solid fraction of the\n    τ_s = 66.6 s run to 0.5 % ([[0.6845]] and [[0.6878]] at [[0.15]] τ_s, [[0.9891]] and [[0.9905]] at\n"
+     "    [[0.9]] τ_s), and relax changes it by at most [[8.4e-4]] up to 0.9 τ_s.",
+     lambda: at(T33N, 5, "solid_fraction"), lambda: at(S500F, 10, "solid_fraction"), lambda: 5 / 33.3,
+     lambda: at(T33N, 30, "solid_fraction"), lambda: at(S500F, 60, "solid_fraction"), lambda: 30 / 33.3,
+     lambda: max(abs(at(T33, t, "solid_fraction") - at(T33N, t, "solid_fraction"))
+                 for t in column(T33N, "t_s") if t <= 30)),
+    ("Without relax its stresses jump from [[29]] s ([[0.87]] τ_s; in-plane [[1.8]] kPa, then −[[24.8]] kPa\n    at [[31]] s, "
+     "against [[19]] and [[10]] Pa with relax), as the τ_s = 66.6 s run's did at [[0.80]] τ_s;\n    it was stopped at [[39]] s.",
+     lambda: next(t for t, v in zip(column(T33N, "t_s"), column(T33N, "stress_inplane_pa")) if t > 28 and abs(v) > 1000),
+     lambda: 29 / 33.3, lambda: at(T33N, 29, "stress_inplane_pa") / 1e3, lambda: -at(T33N, 31, "stress_inplane_pa") / 1e3,
+     lambda: 31, lambda: at(T33, 29, "stress_inplane_pa"), lambda: at(T33, 31, "stress_inplane_pa"),
+     lambda: 53 / 66.6, lambda: column(T33N, "t_s")[-1]),
     ("`reference/layer500_tau66_held_caps_alone.csv`: −[[34.49]] % at [[50]] s, −[[28.63]] % at [[80]] s)",
      lambda: -thickness_change(S500HC, 50), lambda: 50, lambda: -thickness_change(S500HC, 80),
      lambda: column(S500HC, "t_s")[-1]),
