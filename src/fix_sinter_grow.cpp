@@ -111,7 +111,8 @@ FixSinterGrow::FixSinterGrow(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix sinter/grow shared {}: expected yes, no or all", value);
       iarg += 2;
     } else
-      error->all(FLERR, "Unknown fix sinter/grow keyword {}: expected wall, volume, full or shared",
+      error->all(FLERR,
+                 "Unknown fix sinter/grow keyword {}: expected wall, volume, full, relax or shared",
                  arg[iarg]);
   }
   if (full_given && !volume_every)
@@ -318,6 +319,9 @@ void FixSinterGrow::pre_force(int)
   double *radius = atom->radius;
   const int *mask = atom->mask;
   const double *a0 = store->vstore;
+  // relax T: each radius approaches its root with the time constant T, exactly over a
+  // step: the part of the distance kept (0: the root at once)
+  const double keep = (relax_time > 0.0) ? exp(-update->dt / relax_time) : 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const int k = i * MAX_CONTACTS;
@@ -330,10 +334,7 @@ void FixSinterGrow::pre_force(int)
                      "reported{}",
                      atom->tag[i], SinterRoot::MAX_ITERATIONS, root.x,
                      Granular_NS::GranSubModNormalSinter::rank_suffix(comm->me));
-    // relax T: the radius approaches its root with the time constant T, exactly over
-    // a step (T = 0: the root)
-    radius[i] = (relax_time > 0.0) ? root.x + (radius[i] - root.x) * exp(-update->dt / relax_time)
-                                   : root.x;
+    radius[i] = (keep > 0.0) ? root.x + (radius[i] - root.x) * keep : root.x;
     // pair granular sets the neighbour cutoff (bins, stencils, ghosts) from the radii
     // at the start of a run: a contact of two grown spheres lies within it while
     // 2 a <= cutneighmax, i.e. while the growth in a run stays below half the skin

@@ -207,7 +207,7 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
   double cos_half[MAX_CONTACTS], sin_half[MAX_CONTACTS];
   auto shared_at = [&](double r) {
     double df;
-    caps(r, df);    // the heights at r
+    const double f_caps = caps(r, df);    // and the heights at r
     ws = dws = 0.0;
     // no two caps meet if their axes are farther apart than twice the largest half-angle
     double cos_widest = 1.0;
@@ -254,7 +254,7 @@ SinterRoot::Root FixSinterGrow::conserved_radius(double a0, double a, int nconta
       if (v.volume < 0.0) return;    // a plane through the centre: the second order
       double dv = v.d_a;
       for (int k = 0; k < ncontacts; k++) dv += d_p[k] * dpda[k];
-      ws = TO_CUBE * v.volume - (caps(r, df) + a03);
+      ws = TO_CUBE * v.volume - (f_caps + a03);
       dws = TO_CUBE * dv - df;
     }
   };

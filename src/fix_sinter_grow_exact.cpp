@@ -69,9 +69,8 @@ Piece segment(const double *q1, const double *q2, double p)
 
 // the part of a convex polygon (u: n vertices, counter-clockwise about the plane's
 // outward normal, coordinates about the foot) within the disk of radius c about the
-// foot, and the whole polygon's solid angle
-Piece within_disk(const std::vector<double> &u, int n, double p, double c, double a,
-                  double &omega_all)
+// foot, and the whole polygon's solid angle; lengths in units of the ball's radius
+Piece within_disk(const std::vector<double> &u, int n, double p, double c, double &omega_all)
 {
   Piece in = {0.0, 0.0};
   omega_all = 0.0;
@@ -113,7 +112,7 @@ Piece within_disk(const std::vector<double> &u, int n, double p, double c, doubl
   if (ne == 0) {
     // every edge within the disk (summed above), or the disk within the polygon, or apart
     if (in.area > 0.0 || !origin_inside) return in;
-    return {MY_PI * c * c, MY_2PI * (1.0 - p / a)};
+    return {MY_PI * c * c, MY_2PI * (1.0 - p)};
   }
   // from each exit along the circle, counter-clockwise, to the next entry
   for (int e = 0; e < ne; e++) {
@@ -126,7 +125,7 @@ Piece within_disk(const std::vector<double> &u, int n, double p, double c, doubl
       while (phi >= MY_2PI) phi -= MY_2PI;
       if (phi > MY_2PI - 1e-12) phi = 0.0;    // an exit and an entry at one vertex
       in.area += 0.5 * c * c * phi;
-      in.omega += (1.0 - p / a) * phi;
+      in.omega += (1.0 - p) * phi;
       break;
     }
   }
@@ -208,7 +207,7 @@ FixSinterGrow::ExactVolume FixSinterGrow::exact_volume(double a, int ncontacts, 
     }
     const double c = (q < 1.0) ? sqrt(1.0 - q * q) : 0.0;
     double omega;
-    const Piece in = within_disk(u, n, q, c, 1.0, omega);
+    const Piece in = within_disk(u, n, q, c, omega);
     volume += q / 3.0 * in.area + (omega - in.omega) / 3.0;
     sphere += omega - in.omega;
     if (id >= 0 && id < ncontacts) d_p[id] = in.area * a * a;

@@ -1006,9 +1006,8 @@ def vseries(hold, col):
 
 def volume_series_row(label, rel, hold, solid):
     figs = [lambda: value(rel, "x_over_rp", T_hold_C=110, hold_s=hold)]
-    figs.append(None if hold == 180 else (lambda: value(rel, "x_over_rp_110C_at_t_eq", T_hold_C=110, hold_s=hold)))
-    if hold == 180:    # no isothermal layer beyond 180 s: an empty cell
-        figs.pop()
+    if hold != 180:    # no isothermal layer beyond 180 s: an empty cell
+        figs.append(lambda: value(rel, "x_over_rp_110C_at_t_eq", T_hold_C=110, hold_s=hold))
     figs += [lambda: value(rel, "deltap_over_rp", T_hold_C=110, hold_s=hold),
              lambda: value(rel, "thickness_change_pct", T_hold_C=110, hold_s=hold)]
     if solid:

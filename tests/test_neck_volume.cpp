@@ -124,7 +124,7 @@ double ball_in_box(double a, const double *lo, const double *hi)
   auto disk_area = [&](double r) {
     if (r <= 0.0) return 0.0;
     auto chord = [&](double t) {
-      const double x = r * sin(t), sy = r * cos(t);
+      const double sy = r * cos(t);
       return std::max(0.0, std::min(hi[1], sy) - std::max(lo[1], -sy)) * r * cos(t);
     };
     std::vector<double> cuts;
@@ -361,7 +361,6 @@ TEST(ExactVolume, BallWithinPlanes)
   check(exact(1.3, {}, {}).volume, ball * 1.3 * 1.3 * 1.3, 1e-13, "no plane");
   check(exact(1.0, {0.4}, {0, 0, 1}).volume, ball - cap_volume(1.0, 0.6), 1e-14, "one plane");
   // two planes: the caps and their shared part (double_cap, checked against slices above)
-  const double u = 1.0 / sqrt(2.0);
   for (double c : {0.4, -0.1, 0.6, -0.7}) {
     const double s = sqrt(1.0 - c * c);
     const auto v = exact(1.0, {0.3, 0.5}, {1, 0, 0, c, s, 0});
@@ -370,7 +369,6 @@ TEST(ExactVolume, BallWithinPlanes)
               FixSinterGrow::double_cap(1.0, 0.3, 0.5, c).volume,
           1e-13, "two planes, cos " + std::to_string(c));
   }
-  (void) u;
   // boxes: six planes, the corners of some inside the ball (points beyond three planes)
   struct Box {
     double a, lo[3], hi[3];
