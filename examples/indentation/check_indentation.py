@@ -3,6 +3,7 @@
 
 usage: check_indentation.py OUTDIR TS_SHORT TS_LONG [TS_UNSINTERED]
        check_indentation.py --sites OUTDIR NSITES TS_REF    (run.sh --sites: main_sites below)
+       check_indentation.py --cooled COOLED PLAIN TS STRAIN  (run.sh --cool-strain: main_cooled)
 
 For each sintering time, OUTDIR/tsT.txt (apex height, force, force from the
 atoms' force balance, target force) and OUTDIR/tsT_fd.txt (depth, force):
@@ -26,6 +27,7 @@ keeps more of its depth than the sintered ones.
 """
 import csv
 import os
+import re
 import sys
 
 import numpy as np
@@ -173,7 +175,55 @@ def main_sites(out, nsites, ref):
     return 0
 
 
+def read_dump(path):
+    """a dump of in.indent (id x y z radius coord), sorted by id, and its box bounds"""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    atoms = np.loadtxt(lines[i + 1:], ndmin=2)
+    box = np.loadtxt(lines[i - 3:i], ndmin=2)
+    return atoms[atoms[:, 0].argsort()], box
+
+
+def main_cooled(cooled, plain, ts, strain):
+    """run.sh --cool-strain against the same state tested without it: the particles shrank
+    by exactly the strain (to the dump's 10 digits), the box kept its width, the film
+    contracted vertically at least as a free film would (its mean height by the strain;
+    the in-plane tension adds its Poisson contraction), and the log counts the bonded
+    necks before and after, some of them broken by the substrate's constraint"""
+    ts, strain = float(ts), float(strain)
+    failures = []
+
+    def check(ok, text):
+        print(("ok   " if ok else "FAIL ") + text)
+        if not ok:
+            failures.append(text)
+
+    a, box_a = read_dump(os.path.join(cooled, f"ts{ts:g}_start.dump"))
+    b, box_b = read_dump(os.path.join(plain, f"ts{ts:g}_start.dump"))
+    ratio = a[:, 4] / b[:, 4]
+    worst = np.max(np.abs(ratio - (1.0 - strain)))
+    check(np.array_equal(a[:, 0], b[:, 0]) and worst < 1e-8,
+          f"every radius x (1 - {strain:g}) [ measured ] to {worst:.1e}")
+    check(np.array_equal(box_a[:2], box_b[:2]), "the box kept its width")
+    dz, free = np.mean(a[:, 3] - b[:, 3]), -strain * np.mean(b[:, 3])
+    check(dz <= free, f"[ measured ] mean height change {dz * 1e9:.1f} nm <= free contraction {free * 1e9:.1f} nm")
+    line = [l for l in open(os.path.join(cooled, f"log.ts{ts:g}")) if l.startswith("cooling on the substrate")]
+    m = re.match(r"cooling on the substrate: strain (\S+), bonded necks (\d+) before, (\d+) after",
+                 line[-1] if line else "")
+    ok = bool(m) and float(m.group(1)) == strain
+    before, after = (int(m.group(2)), int(m.group(3))) if ok else (0, 0)
+    check(ok and 0 < after < before, f"[ measured ] bonded necks {before} before the cooling, {after} after")
+    if failures:
+        print(f"{len(failures)} check(s) failed")
+        return 1
+    print("all checks passed")
+    return 0
+
+
 if __name__ == "__main__":
+    if len(sys.argv) == 6 and sys.argv[1] == "--cooled":
+        sys.exit(main_cooled(*sys.argv[2:]))
     if len(sys.argv) == 5 and sys.argv[1] == "--sites":
         sys.exit(main_sites(*sys.argv[2:]))
     if len(sys.argv) not in (4, 5):
