@@ -32,6 +32,7 @@ import argparse
 import csv
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -345,7 +346,23 @@ def film_result(prefix, depth_target, force_limit, radius_fit):
     r["risen_after"] = int(np.sum(rise(end) > 0.5 * (start["radius"].mean())))
     r["stopped_by"] = "force limit" if force_limit > 0 and r["P_peak"] >= force_limit else "depth"
     r["reached_target"] = r["h_max"] >= depth_target * (1.0 - 1e-3)
+    r["bonded_before"], r["bonded_after"] = bonded_necks(prefix)
     return r, (h, p)
+
+
+def bonded_necks(prefix):
+    """(before, after) the cooling on the substrate, from the log of the test PREFIX
+    (FOLDER/log.NAME, in.indent -var cool_strain); (NaN, NaN) for a test without it"""
+    folder, name = os.path.split(prefix)
+    log = os.path.join(folder, "log." + name)
+    if os.path.exists(log):
+        with open(log) as f:
+            for line in f:
+                m = re.match(r"cooling on the substrate: strain \S+, bonded necks (\d+) before, (\d+) after",
+                             line)
+                if m:
+                    return float(m.group(1)), float(m.group(2))
+    return float("nan"), float("nan")
 
 
 def cmd_figure4(a):
@@ -362,7 +379,7 @@ def cmd_figure4(a):
         rows.append((label, r))
         curves.append((label, hp))
     fields = ["h_max", "P_peak", "P_at_h_max", "stopped_by", "reached_target", "h_r", "recovered", "h_off",
-              "crater", "max_down", "risen_after", "E_red"]
+              "crater", "max_down", "risen_after", "E_red", "bonded_before", "bonded_after"]
     with open(a.out + ".csv", "w") as f:
         f.write(f"# displacement control to {a.depth:g} m, force limit {a.force_limit:g} N; P_peak: the "
                 f"largest force on the way down; P_at_h_max: the force as the tip first reaches h_max; "
@@ -371,7 +388,8 @@ def cmd_figure4(a):
                 f"dump NAME_off); crater: drop of the mean top surface within half the contact radius "
                 f"then; max_down: the largest downward displacement of a particle then; risen_after: "
                 f"particles of the film above their start by more than half a radius once the tip is "
-                f"withdrawn; E_red: Oliver-Pharr (NaN: the film gave way)\n")
+                f"withdrawn; E_red: Oliver-Pharr (NaN: the film gave way); bonded_before, bonded_after: "
+                f"the bonded necks before and after the cooling on the substrate (NaN: none)\n")
         out = csv.writer(f, lineterminator="\n")
         out.writerow(["film"] + fields)
         for label, r in rows:
