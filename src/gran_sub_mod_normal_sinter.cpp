@@ -75,7 +75,7 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   cite(lmp);
   num_coeffs = 9;
   cohesive_flag = 1;
-  size_history = 2;
+  size_history = 3;
   nsvector = 3;
   dt_warned = 0.0;
   growth_checked = -1;
@@ -93,7 +93,8 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   pokluda = 0;
   contact_force = &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 0>;
 
-  // delta_p and k are scalars: kept as they are when the owner of a pair flips
+  // delta_p, k and the healing time are scalars: kept as they are when the owner of a
+  // pair flips
   nondefault_history_transfer = 1;
   transfer_history_factor = new double[size_history];
   for (int i = 0; i < size_history; i++) transfer_history_factor[i] = +1.0;
@@ -334,9 +335,10 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     // following run (or a restart) recomputes from the history, so that a run split
     // in two is one run. The branches are applied again to the sintered delta_p
     // (a projection: a second call at the same delta changes nothing).
-    if (sinters && (tau_s > 0.0 || inv_fa_tau_a > 0.0)) {
-      // rates of the contact: 1 / (f_a tau) at its temperature and size
-      const double shift = temperature_dependent ? inverse_shift() : 1.0;
+    // rates of the contact: 1 / (f_a tau) at its temperature and size
+    const bool hot = tau_s > 0.0 || inv_fa_tau_a > 0.0;
+    const double shift = (hot && temperature_dependent) ? inverse_shift() : 1.0;
+    if (sinters && hot) {
       const double size2 = size * size;
       if (tau_s > 0.0) {
         double rate = inv_fa_tau * shift / size2;
@@ -361,6 +363,10 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     }
     history[0] = delta_p / c.scale;
     history[1] = stiffness<PSI>(delta_p * inv_rp);
+    // the healing time of the interface (sinter/glass's bond strength): the contact's
+    // age while it sinters, at the reference temperature of tau_s (dt / a_T: the
+    // reptation time shifts with temperature as the viscosity does)
+    if (hot) history[2] += gm->dt * shift;
   }
 
   // per-contact output: the state of this step, as single() sees it later

@@ -34,7 +34,8 @@ namespace Granular_NS {
      by viscous (n = 1) or surface (n = 3) sintering.
 
      coefficients: k1 eta_n0 kcrit kc phi psi fa tau_s n
-     history:      [0] plastic overlap delta_p, [1] stiffness k(delta_p)
+     history:      [0] plastic overlap delta_p, [1] stiffness k(delta_p), [2] healing
+                   time (the contact's age while it sinters, at the reference temperature)
      svector:      [0] delta_p, [1] k, [2] neck radius                          */
 
   class GranSubModNormalSinter : public GranSubModNormal {

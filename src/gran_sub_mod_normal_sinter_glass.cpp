@@ -28,10 +28,14 @@
      F = 4 E* (a^3 - a_0^3) / (3 R_eff)        delta >= delta_0
      F = 2 E* a_0 (delta - delta_0)            delta <  delta_0, bonded
      F = 0                                     delta <  delta_0, not bonded
-   A bond breaks for good when its tension exceeds sigma_b pi a_0^2; the
-   contact pressure F / (pi a^2) is limited to p_y, delta_0 moving on
-   (plastic flattening) to keep it there. a_0 = 0 for a contact made in the
-   glassy state, which is then Hertz's. Walls: the mirror image, as sinter.
+   A bond breaks for good when its tension exceeds its strength h sigma_b pi a_0^2,
+   h = min(1, (t_h / tau_rep)^(1/4)) the healed fraction of an interface in
+   contact for the healing time t_h (Wool: the strength of a polymer interface
+   grows as t^(1/4) until the reptation time; t_h is sinter's history, the
+   contact's age while it sintered, at the reference temperature); the contact
+   pressure F / (pi a^2) is limited to p_y, delta_0 moving on (plastic
+   flattening) to keep it there. a_0 = 0 for a contact made in the glassy state,
+   which is then Hertz's. Walls: the mirror image, as sinter.
 ------------------------------------------------------------------------- */
 
 #include "gran_sub_mod_normal_sinter_glass.h"
@@ -52,13 +56,13 @@ using MathConst::MY_PI;
 GranSubModNormalSinterGlass::GranSubModNormalSinterGlass(GranularModel *gm, LAMMPS *lmp) :
     GranSubModNormalSinter(gm, lmp)
 {
-  num_coeffs = 6;
+  num_coeffs = 7;
   material_properties = 1;
   contact_radius_flag = 1;    // the state is evaluated with the contact radius
-  nsvector = 3;
-  Estar = sigma_b = p_y = fa_sinter = 0.0;
+  nsvector = 4;
+  Estar = sigma_b = p_y = fa_sinter = tau_rep = 0.0;
   pv = {false, 1.0, 0.0, 0.0};
-  reff = delta0 = a0 = flag = Fel = a = a_bond = 0.0;
+  reff = delta0 = a0 = flag = Fel = a = a_bond = healed = strength = 0.0;
   frozen_now = false;
 }
 
@@ -72,12 +76,14 @@ void GranSubModNormalSinterGlass::coeffs_to_local()
   sigma_b = coeffs[3];
   p_y = coeffs[4];
   fa_sinter = coeffs[5];
+  tau_rep = coeffs[6];
 
   require(Emod > 0.0, "E", Emod, "> 0");
   require(poiss > -1.0 && poiss <= 0.5, "nu", poiss, "in (-1, 0.5]");
   require(sigma_b >= 0.0, "sigma_b", sigma_b, ">= 0");
   require(p_y > 0.0, "p_y", p_y, "> 0");
   require(fa_sinter >= 0.0, "f_a", fa_sinter, ">= 0");
+  require(tau_rep >= 0.0, "tau_rep", tau_rep, ">= 0 (0: healed at once)");
 
   // two spheres of this material (a mixed pair of types: of its effective material)
   Estar = Emod / (2.0 * (1.0 - poiss * poiss));
@@ -155,15 +161,18 @@ double GranSubModNormalSinterGlass::calculate_contact_radius()
   delta0 = frozen_now ? frozen_rest_overlap(history) : pv.scale * history[0];
   flag = (frozen_now || history[1] == BONDED) ? BONDED : OPEN;
   a0 = rest_neck(delta0);
+  const double t_h = history[2];
+  healed = (t_h < tau_rep) ? sqrt(sqrt(t_h / tau_rep)) : 1.0;
   Fel = elastic_force(pv.delta, delta0, a0, flag);
   a = contact_radius(pv.delta, delta0, a0, flag);
   if (Fel > p_y * MY_PI * a * a) flatten();
-  if (flag == BONDED && Fel < -sigma_b * MY_PI * a0 * a0) {
+  if (flag == BONDED && Fel < -healed * sigma_b * MY_PI * a0 * a0) {
     flag = OPEN;    // the neck breaks; it keeps its flattening delta_0
     Fel = 0.0;
     a = 0.0;
   }
   a_bond = (flag == BONDED) ? a0 : 0.0;
+  strength = healed * sigma_b * MY_PI * a_bond * a_bond;
   return a;
 }
 
@@ -240,6 +249,7 @@ double GranSubModNormalSinterGlass::calculate_forces()
     gm->svector[index_svector] = delta0 / pv.scale;
     gm->svector[index_svector + 1] = (flag == BONDED) ? 1.0 : 0.0;
     gm->svector[index_svector + 2] = a;
+    gm->svector[index_svector + 3] = healed;
   }
   return Fel;
 }
@@ -248,14 +258,14 @@ double GranSubModNormalSinterGlass::calculate_forces()
 
 double GranSubModNormalSinterGlass::holding_force() const
 {
-  return ((Fel > 0.0) ? Fel : 0.0) + sigma_b * MY_PI * a_bond * a_bond;
+  return ((Fel > 0.0) ? Fel : 0.0) + strength;
 }
 
 /* ----------------------------------------------------------------------
    friction limit: the compressive force, and for a bonded neck its shear
-   strength (von Mises, sigma_b / sqrt(3) over pi a_0^2) as mu F_n0; without
-   friction (mu = 0) a bonded neck's F_ncrit is its tensile strength
-   sigma_b pi a_0^2 (rolling and twisting limits scale with F_ncrit)
+   strength (von Mises, 1 / sqrt(3) of its tensile strength h sigma_b pi a_0^2)
+   as mu F_n0; without friction (mu = 0) a bonded neck's F_ncrit is its tensile
+   strength (rolling and twisting limits scale with F_ncrit)
 ------------------------------------------------------------------------- */
 
 void GranSubModNormalSinterGlass::set_fncrit()
@@ -263,7 +273,6 @@ void GranSubModNormalSinterGlass::set_fncrit()
   Fncrit = (Fel > 0.0) ? Fel : 0.0;
   if (a_bond > 0.0) {
     const double mu = gm->tangential_model->get_mu();
-    const double strength = sigma_b * MY_PI * a_bond * a_bond;
     Fncrit += (mu > 0.0) ? strength / (sqrt(3.0) * mu) : strength;
   }
 }

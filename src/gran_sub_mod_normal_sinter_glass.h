@@ -31,12 +31,13 @@ namespace Granular_NS {
      contact pressure limit. Issued in place of sinter after read_restart: it reads and
      converts sinter's history.
 
-     coefficients: E eta_n0 nu sigma_b p_y f_a
-     history:      sinter's [delta_p, k > 0], converted on the first step (keeping the
-                   force of the contact) to [0] rest overlap delta_0, [1] state:
-                   BONDED or OPEN (0: a contact made in the glassy state, delta_0 = 0,
-                   not bonded)
-     svector:      [0] delta_0, [1] 1 if bonded, [2] contact radius a            */
+     coefficients: E eta_n0 nu sigma_b p_y f_a tau_rep
+     history:      sinter's [delta_p, k > 0, healing time t_h], converted on the first
+                   step (keeping the force of the contact) to [0] rest overlap delta_0,
+                   [1] state: BONDED or OPEN (0: a contact made in the glassy state,
+                   delta_0 = 0, not bonded), [2] t_h kept
+     svector:      [0] delta_0, [1] 1 if bonded, [2] contact radius a, [3] healed
+                   fraction of the bond strength, min(1, (t_h / tau_rep)^(1/4))    */
 
   class GranSubModNormalSinterGlass : public GranSubModNormalSinter {
    public:
@@ -47,8 +48,7 @@ namespace Granular_NS {
     double calculate_forces() override;
     void set_fncrit() override;
 
-    // the compressive part of the force, plus the tensile strength sigma_b pi a_0^2 of a
-    // bonded neck
+    // the compressive part of the force, plus the tensile strength of a bonded neck
     double holding_force() const override;
     bool has_viscous_law() const override { return false; }    // a glassy neck does not flow
 
@@ -57,7 +57,8 @@ namespace Granular_NS {
 
    protected:
     double Estar;           // E / (2 (1 - nu^2)): two spheres of the same material
-    double sigma_b, p_y;    // bond strength (tension), contact pressure limit
+    double sigma_b, p_y;    // bond strength (tension) when healed, contact pressure limit
+    double tau_rep;         // healing (reptation) time of the interface; 0: healed at once
     double fa_sinter;       // f_a of the sintered state: its force k (delta - delta_p) - f_a
 
     // the state of the contact evaluated last (calculate_contact_radius()), as the pair
@@ -65,6 +66,7 @@ namespace Granular_NS {
     // contact radius, bonded neck radius (or 0); frozen_now: sinter's history converted
     PairView pv;
     double reff, delta0, a0, flag, Fel, a, a_bond;
+    double healed, strength;    // healed fraction; the bond's tensile strength healed sigma_b pi a_0^2
     bool frozen_now;
 
     double frozen_rest_overlap(const double *history) const;

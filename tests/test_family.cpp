@@ -26,7 +26,7 @@ const std::string SINTER = "100 5 1000 50 0.3 1 1 20 1";    // k1 eta kcrit kc p
 const std::string WLF = " " + WLF_PACKING;                  // T_ref C1 C2
 const std::string REST = " damping velocity tangential linear_history 40 0.5 0.5";
 const std::string ROLL = " rolling neck 500 0.3";
-const std::string GLASS = "3000 0.5 0.35 40 100 1";    // E eta nu sigma_b p_y f_a
+const std::string GLASS = "3000 0.5 0.35 40 100 1 0";    // E eta nu sigma_b p_y f_a tau_rep
 const std::string GLASS_REST =
     " damping viscoelastic tangential mindlin NULL 0.5 0.5 rolling neck NULL 0.3";
 
@@ -63,7 +63,7 @@ std::vector<Case> family()
                "", true, true});
   // a negative Poisson ratio (mindlin NULL's G* depends on its sign)
   c.push_back(
-      {"sinter " + SINTER + REST + ROLL, "sinter/glass 3000 0.5 -0.3 40 100 1" + GLASS_REST});
+      {"sinter " + SINTER + REST + ROLL, "sinter/glass 3000 0.5 -0.3 40 100 1 0" + GLASS_REST});
   return c;
 }
 
@@ -166,7 +166,7 @@ TEST(Family, MixedMaterialsFollowTheMixingRules)
   const double estar = 1.0 / ((1 - nu1 * nu1) / E1 + (1 - nu2 * nu2) / E2);
   auto glass = [](double E, double nu) {
     return "sinter/glass " + num(E) + " 0 " + num(nu) +
-        " 40 1e9 1 damping viscoelastic "
+        " 40 1e9 1 0 damping viscoelastic "
         "tangential linear_nohistory 0 0";
   };
   auto *lmp = open_lammps();
@@ -378,7 +378,7 @@ TEST(Family, GlassFreezesTheNeckOnTheFirstRealStep)
   const double f_sinter = force_at(0.08);    // the sintered force at 0.08 (unloading)
   force_at(0.1);
   cmd(lmp,
-      "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping velocity tangential "
+      "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 0 damping velocity tangential "
       "linear_nohistory 0 0");
   cmd(lmp, "set atom 2 x " + num(2.0 - 0.1));
   cmd(lmp, "run 0 post no");                // setup at 0.1: no history written
@@ -399,7 +399,7 @@ TEST(Family, GlassHandsOnTheFlattenedRadius)
        {TEMPERATURE_PROPERTY, "create_atoms 1 single 0 0 0", "create_atoms 1 single 1.95 0 0",
         "set type 1 diameter 2.0", "set type 1 density 1.0", "set atom 1 temperature 300",
         "set atom 2 temperature 310", "pair_style granular",
-        "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping velocity tangential "
+        "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 0 damping velocity tangential "
         "linear_nohistory 0 0 heat radius 2.5",
         "neighbor 1.0 bin", "timestep 1e-9", "fix heat all heat/flow constant 1",
         "compute pl all pair/local p15", "compute a all reduce max c_pl inputs local",
@@ -430,7 +430,7 @@ TEST(Family, NeckRadiusReportsThePermanentOverlapOfEachStyle)
   EXPECT_GT(dp, 0.0);
   EXPECT_NEAR(eval(lmp, "c_neck[4]"), dp / 1.0, 1e-15);
   cmds(lmp,
-       {"pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping velocity tangential "
+       {"pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 0 damping velocity tangential "
         "linear_nohistory 0 0",
         "set atom 2 x 1.92", "run 1 post no"});
   const double d0 = eval(lmp, "c_dp");

@@ -208,10 +208,10 @@ struct Glass {
 // stiffer than the sintered contact (E* a_0 ~ 5 k), as glassy PS is
 const Glass GLASS{3.0e4, 0.35, 400.0, 1000.0};
 
-std::string glass_words(const Glass &g, double fa)
+std::string glass_words(const Glass &g, double fa, double tau_rep = 0.0)
 {
   return "sinter/glass " + num(g.E) + " 0 " + num(g.nu) + " " + num(g.sigma_b) + " " + num(g.p_y) +
-      " " + num(fa) + " damping viscoelastic tangential linear_nohistory 0 0";
+      " " + num(fa) + " " + num(tau_rep) + " damping viscoelastic tangential linear_nohistory 0 0";
 }
 
 TEST(GlassLaw, FromTheSinteredNeckThroughYieldBreakAndReload)
@@ -270,6 +270,81 @@ TEST(GlassLaw, FromTheSinteredNeckThroughYieldBreakAndReload)
   EXPECT_FALSE(bonded);
   delete lmp;
 }
+
+// healing (Wool): a neck that sintered for t_h = (steps) dt at the reference temperature
+// (sinter), or at T_ref + 10 K with sinter/wlf (t_h = t / a_T), breaks at the strength
+// h sigma_b pi a_0^2, h = min(1, (t_h / tau_rep)^(1/4)): the path of the first test, pulled
+// apart, against the law with sigma_b scaled by h; compute pair/local reports h
+struct HealCase {
+  bool wlf;
+  double tau_rep_over_th;    // tau_rep / t_h: 4 -> h = 4^(-1/4); 0.5 -> healed, h = 1
+};
+
+class Healing : public ::testing::TestWithParam<HealCase> {};
+
+TEST_P(Healing, BondStrengthHealsWithTheContactTime)
+{
+  const HealCase &c = GetParam();
+  const double k1 = 1000, kcrit = 10000, phi = 0.2, fa = 1.0, dt = 1e-6, T = 410.0;
+  const int steps = 1000;
+  // sinter/wlf at T_ref + 10 K (WLF_PACKING: T_ref = 400 K, C1 = 4, C2 = 60): 1 / a_T
+  const double shift = c.wlf ? std::pow(10.0, 4.0 * 10.0 / (60.0 + 10.0)) : 1.0;
+  const double t_h = (steps + 1) * dt * shift, tau_rep = c.tau_rep_over_th * t_h;
+  const double h = std::min(1.0, std::pow(t_h / tau_rep, 0.25));
+  auto *lmp = open_lammps();
+  cmds(lmp, closed_box("-3 5 -3 3 -3 3"));
+  if (c.wlf) cmds(lmp, {TEMPERATURE_PROPERTY});
+  cmds(lmp,
+       {"create_atoms 1 single 0 0 0", "create_atoms 1 single 1.91 0 0", "set type 1 diameter 2.0",
+        "set type 1 density 1.0", "velocity all set 0 0 0", "pair_style granular",
+        "pair_coeff * * " +
+            sinter_model(k1, 0, kcrit, 500, phi, 1, fa, "1.0", 1, c.wlf ? WLF_PACKING : "") +
+            (c.wlf ? " heat none" : ""),
+        "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes", "timestep " + num(dt),
+        "thermo 1"});
+  if (c.wlf) cmd(lmp, "set group all temperature " + num(T));
+  cmd(lmp, "run " + std::to_string(steps) + " post no");
+  auto at = [&](double d) {
+    cmd(lmp, "set atom 2 x " + num(2.0 - d));
+    cmd(lmp, "run 1 post no");
+    return -gather(lmp, "f", 3)[0];
+  };
+  const double fs = at(0.09);    // step steps + 1 of sintering: t_h as above
+  cmds(lmp, {"pair_coeff * * " + glass_words(GLASS, fa, tau_rep) + (c.wlf ? " heat none" : ""),
+             "compute pl all pair/local p16", "compute ph all reduce max c_pl inputs local",
+             "thermo_style custom step c_ph"});
+  const Glass healed{GLASS.E, GLASS.nu, h * GLASS.sigma_b, GLASS.p_y};
+  double d0 = healed.rest_overlap(0.09, fs);
+  EXPECT_NEAR(at(0.09) / fs, 1.0, 1e-12);    // frozen at the force it carried
+  EXPECT_NEAR(eval(lmp, "c_ph"), h, 1e-12);
+  bool bonded = true;
+  double max_err = 0.0, f_break = 0.0;
+  for (int i = 1; i <= 600; i++) {
+    const double d = 0.09 - 0.08 * i / 600.0;
+    const bool was = bonded;
+    const double fref = healed.update(d, d0, bonded);
+    const double f = at(d);
+    const double scale = 2.0 * healed.estar() * healed.a0(d0) * 1e-3;
+    max_err = std::max(max_err, std::fabs(f - fref) / std::max(std::fabs(fref), scale));
+    ASSERT_LT(max_err, 1e-8) << "delta " << d << " force " << f << " expected " << fref;
+    if (was && !bonded) f_break = healed.force(d, d0, true);
+  }
+  report(std::string(c.wlf ? "sinter/wlf" : "sinter") + ", tau_rep / t_h = " +
+             num(c.tau_rep_over_th) + ": healed fraction " + num(h) +
+             ", max relative force error on the way to the break",
+         max_err);
+  EXPECT_FALSE(bonded);    // it broke, within the path
+  // the tension at the step it broke exceeds h sigma_b pi a_0^2, and not by much more
+  // than a step's worth of stiffness
+  const double strength = h * GLASS.sigma_b * M_PI * healed.a0(d0) * healed.a0(d0);
+  EXPECT_LT(f_break, -strength);
+  EXPECT_GT(f_break, -strength - 2.0 * healed.estar() * healed.a0(d0) * 0.08 / 600.0);
+  delete lmp;
+}
+
+INSTANTIATE_TEST_SUITE_P(GlassLaw, Healing,
+                         ::testing::Values(HealCase{false, 4.0}, HealCase{false, 0.5},
+                                           HealCase{true, 4.0}));
 
 TEST(GlassLaw, NewContactIsHertzUntilThePressureLimit)
 {
@@ -368,7 +443,7 @@ TEST(GlassLaw, RestartWithAnAddedRollingModel)
   EXPECT_NEAR(dp, 0.1 - k1 * phi / (kcrit - k1), 1e-12);
   auto *lmp = open_lammps();
   const std::string glass = "sinter/glass " + num(GLASS.E) + " 0 " + num(GLASS.nu) + " " +
-      num(GLASS.sigma_b) + " " + num(GLASS.p_y) + " 1 damping viscoelastic";
+      num(GLASS.sigma_b) + " " + num(GLASS.p_y) + " 1 0 damping viscoelastic";
   cmds(lmp,
        {"read_restart " + file,
         "pair_coeff * * " + glass + " tangential mindlin NULL 0 0.5 rolling neck NULL 0",
@@ -390,10 +465,10 @@ TEST(GlassLaw, RestartWithAnAddedRollingModel)
   // in the same session, more history values than the pair style was created with
   // are an ERROR (they overran each contact's values in LAMMPS)
   cmd(lmp,
-      "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 damping viscoelastic "
+      "pair_coeff * * sinter/glass 3000 0 0.35 40 100 1 0 damping viscoelastic "
       "tangential mindlin NULL 0 0.5 rolling neck NULL 0 twisting marshall");
   const std::string grow = error_of(lmp, "run 0 post no");
-  EXPECT_NE(grow.find("changed the contact history from 8 to 11 values"), std::string::npos)
+  EXPECT_NE(grow.find("changed the contact history from 9 to 12 values"), std::string::npos)
       << grow;
   delete lmp;
 
@@ -412,14 +487,15 @@ TEST(GlassLaw, RestartWithAnAddedRollingModel)
 TEST(GlassLaw, BadCoefficientsEndInAnError)
 {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"sinter/glass 0 0 0.35 40 100 1", "E = 0 must be > 0"},
-      {"sinter/glass 3000 -1 0.35 40 100 1", "eta_n0 = -1 must be >= 0"},
-      {"sinter/glass 3000 0 0.6 40 100 1", "nu = 0.6 must be in (-1, 0.5]"},
-      {"sinter/glass 3000 0 0.35 -1 100 1", "sigma_b = -1 must be >= 0"},
-      {"sinter/glass 3000 0 0.35 40 0 1", "p_y = 0 must be > 0"},
-      {"sinter/glass 3000 0 0.35 40 100 -2", "f_a = -2 must be >= 0"},
-      {"sinter/glass 3000 0 0.35 40 100 1 rolling neck -5 0", "E* = -5 must be > 0"},
-      {"sinter/glass 3000 0 0.35 40 100 1 rolling neck NULL -1", "x_r = -1 must be >= 0"},
+      {"sinter/glass 0 0 0.35 40 100 1 0", "E = 0 must be > 0"},
+      {"sinter/glass 3000 -1 0.35 40 100 1 0", "eta_n0 = -1 must be >= 0"},
+      {"sinter/glass 3000 0 0.6 40 100 1 0", "nu = 0.6 must be in (-1, 0.5]"},
+      {"sinter/glass 3000 0 0.35 -1 100 1 0", "sigma_b = -1 must be >= 0"},
+      {"sinter/glass 3000 0 0.35 40 0 1 0", "p_y = 0 must be > 0"},
+      {"sinter/glass 3000 0 0.35 40 100 -2 0", "f_a = -2 must be >= 0"},
+      {"sinter/glass 3000 0 0.35 40 100 1 -5", "tau_rep = -5 must be >= 0 (0: healed at once)"},
+      {"sinter/glass 3000 0 0.35 40 100 1 0 rolling neck -5 0", "E* = -5 must be > 0"},
+      {"sinter/glass 3000 0 0.35 40 100 1 0 rolling neck NULL -1", "x_r = -1 must be >= 0"},
       {"sinter 1000 5 10000 500 0.2 1 1 NULL 1 rolling neck NULL 0", "needs a normal model with"},
   };
   for (const auto &c : cases) {

@@ -416,7 +416,7 @@ TEST(NeckViscous, BadInputEndsInAnError)
       "sinter 1000 0 10000 500 0.2 1 1 20 3 damping velocity tangential neck/viscous 40 0 3.14",
       "sinter 1000 0 10000 500 0.2 1 1 NULL 1 damping velocity tangential linear_history 40 0 "
       "0.3 rolling neck/viscous 500 0 2",
-      "sinter/glass 3000 0 0.35 40 100 1 damping viscoelastic tangential neck/viscous 40 0 3.14"};
+      "sinter/glass 3000 0 0.35 40 100 1 0 damping viscoelastic tangential neck/viscous 40 0 3.14"};
   for (const std::string &words : no_viscosity) {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-3 5 -3 3 -3 3"));

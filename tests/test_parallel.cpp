@@ -349,8 +349,8 @@ TEST(Parallel, CooledPackingOnAllRanksMatchesOneRank)
 {
   for (const auto &styles : {std::pair<std::string, std::string>{"sinter",
                                                                  "sinter/glass 3000 80 "
-                                                                 "0.35 40 100 1"},
-                             {"sinter/size", "sinter/glass/size 3000 80 0.35 40 100 1 1.0"}}) {
+                                                                 "0.35 40 100 1 0"},
+                             {"sinter/size", "sinter/glass/size 3000 80 0.35 40 100 1 0 1.0"}}) {
     const Result on1 = expect_ranks_match_one(
         [&](MPI_Comm comm, const std::string &newton, const std::string &procs) {
           return run_glass(styles.first, styles.second, comm, newton, procs);

@@ -160,7 +160,7 @@ TEST(SizeScaling, GlassSwitchKeepsTheForceOfTheScaledContact)
     delete lmp;
     return std::make_pair(fs, fg);
   };
-  const std::string glass = "3e4 0 0.35 400 1000 " + num(FA);
+  const std::string glass = "3e4 0 0.35 400 1000 " + num(FA) + " 0";
   const auto scaled = switched("sinter/glass/size " + glass + " " + num(R_REF));
   report("sinter/glass/size: relative force change across the switch",
          scaled.second / scaled.first - 1);
@@ -231,7 +231,7 @@ TEST(SizeScaling, BadReferenceRadiusIsAnError)
   for (const std::string &words :
        {law("sinter/size", FA, 100.0, " 0"), law("sinter/size", FA, 100.0, " -1"),
         law("sinter/wlf/size", FA, 100.0, " 400 4 60 0"),
-        std::string("sinter/glass/size 3e4 0 0.35 400 1000 1 -2 damping viscoelastic")}) {
+        std::string("sinter/glass/size 3e4 0 0.35 400 1000 1 0 -2 damping viscoelastic")}) {
     auto *lmp = open_lammps();
     cmds(lmp, closed_box("-3 3 -3 3 -3 3"));
     cmd(lmp, "pair_style granular");

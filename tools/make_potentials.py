@@ -116,6 +116,12 @@ def tau_surface(m, r, T):
     return m.tau3_cal * (r / m.r_cal) ** 2 * viscosity(m, T) / viscosity(m, m.T_cal)
 
 
+def reptation_time(m, T):
+    """the reptation time of the melt whose viscosity sets tau_1: Doi-Edwards,
+    eta = (pi^2 / 12) G_N^0 tau_rep"""
+    return 12.0 * viscosity(m, T) / (math.pi ** 2 * m.G_plateau)
+
+
 def adhesion(m, reff):
     """JKR pull-off force 3 pi gamma R_eff (work of adhesion 2 gamma)"""
     return 3.0 * math.pi * m.gamma * reff
@@ -188,6 +194,7 @@ def parameters(m, r, T, t_hold=60.0, t_c=5.0e-3, stiffness="modulus"):
     p["eta_melt"] = viscosity(m, T)
     p["tau1"] = tau_viscous(m, r, T)
     p["tau3"] = tau_surface(m, r, T)
+    p["tau_rep"] = reptation_time(m, T)
     p["E"], p["nu"] = modulus(m, T, t_hold)
     p["Estar"] = estar(p["E"], p["nu"])
     p["a_jkr"] = jkr_radius(m, p["Estar"], reff)
@@ -251,6 +258,11 @@ def sinter_part(m, p):
         f"#   n = 3: tau_3 = {g(m.tau3_cal)} s at the same calibration point, ~ r^2 (the adhesion-",
         "#   driven law of sinter/combined, doc/gran_sub_mod_sinter_combined.rst), shifted in",
         f"#   temperature as tau_1: tau_3 = {g(p['tau3'])} s.",
+        "# Healing (the bond strength of sinter/glass): the strength of a polymer interface",
+        "#   grows as (t / tau_rep)^(1/4) until the reptation time (R. P. Wool, Polymer Interfaces,",
+        "#   Hanser 1995); tau_rep of the melt whose viscosity sets tau_1 (Doi-Edwards,",
+        "#   eta = pi^2 G_N^0 tau_rep / 12, G_N^0 = %s Pa, Ferry): tau_rep = %s s." % (
+            g(m.G_plateau), g(p["tau_rep"])),
     ]
     if paper:
         lines += [
@@ -292,6 +304,7 @@ def sinter_part(m, p):
         f"variable ps_fa      index {g(p['fa'], 3)}          # N",
         f"variable ps_tau1    index {g(p['tau1'])}          # s, viscous sintering (n = 1)",
         f"variable ps_tau3    index {g(p['tau3'])}          # s, surface sintering (n = 3)",
+        f"variable ps_taurep  index {g(p['tau_rep'])}          # s, healing of the bond (sinter/glass)",
         f"variable ps_kt      index {g(p['kt'])}          # N/m, 2/7 k1",
         f"variable ps_mu      index {g(FRICTION)}",
         f"variable ps_tc      index {g(p['t_c'])}          # s, collision time at k1",
