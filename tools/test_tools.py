@@ -271,6 +271,11 @@ class MakePotentialsTest(unittest.TestCase):
         self.assertAlmostEqual(p["C1"], 13.7 * 50 / 60, places=12)
         # Johnson's cavity pressure for E/Y = 30, tan(beta) = 0.3: 1.40 Y
         self.assertAlmostEqual(p["p_y"] / 1.3991e8, 1.0, places=4)
+        # the reptation time of the melt of tau_1 (Doi-Edwards, eta = pi^2 G_N tau_rep / 12):
+        # eta = 3 gamma tau_1 / (2 r) = 2.07e7 Pa s, G_N = 0.2 MPa -> 125.5 s
+        eta = 3 * 0.031 * 666.0 / (2 * 1.5e-6)
+        self.assertAlmostEqual(p["tau_rep"] / (12 * eta / (math.pi ** 2 * 0.2e6)), 1.0, places=12)
+        self.assertAlmostEqual(p["tau_rep"], 125.5, places=1)
 
     def test_scaling_laws(self):
         m = mp.Material()
@@ -304,6 +309,10 @@ class MakePotentialsTest(unittest.TestCase):
             self.assertAlmostEqual(shifted / p2["tau1"], 1.0, places=10)
             shifted = p1["tau3"] / wlf.inverse_shift(T2, T1, p1["C1"], p1["C2"])
             self.assertAlmostEqual(shifted / p2["tau3"], 1.0, places=10)
+            shifted = p1["tau_rep"] / wlf.inverse_shift(T2, T1, p1["C1"], p1["C2"])
+            self.assertAlmostEqual(shifted / p2["tau_rep"], 1.0, places=10)
+        # tau_rep does not depend on the particle size
+        self.assertEqual(mp.parameters(m, 0.5e-6, 383.15)["tau_rep"], mp.parameters(m, 2e-6, 383.15)["tau_rep"])
 
     def test_modulus_from_glass_to_rubber(self):
         m = mp.Material()

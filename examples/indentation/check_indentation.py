@@ -3,7 +3,7 @@
 
 usage: check_indentation.py OUTDIR TS_SHORT TS_LONG [TS_UNSINTERED]
        check_indentation.py --sites OUTDIR NSITES TS_REF    (run.sh --sites: main_sites below)
-       check_indentation.py --cooled COOLED PLAIN TS STRAIN  (run.sh --cool-strain: main_cooled)
+       check_indentation.py --cooled COOLED PLAIN TS STRAIN  (run.sh --cool-strain --heal: main_cooled)
 
 For each sintering time, OUTDIR/tsT.txt (apex height, force, force from the
 atoms' force balance, target force) and OUTDIR/tsT_fd.txt (depth, force):
@@ -190,7 +190,9 @@ def main_cooled(cooled, plain, ts, strain):
     by exactly the strain (to the dump's 10 digits), the box kept its width, the film
     contracted vertically at least as a free film would (its mean height by the strain;
     the in-plane tension adds its Poisson contraction), and the log counts the bonded
-    necks before and after, some of them broken by the substrate's constraint"""
+    necks before and after, some of them broken by the substrate's constraint; and, with
+    healing (in.indent -var heal yes), that the largest healed fraction of a bond is that of
+    the contacts present since the start, (t_s / tau_rep)^(1/4)"""
     ts, strain = float(ts), float(strain)
     failures = []
 
@@ -214,6 +216,12 @@ def main_cooled(cooled, plain, ts, strain):
     ok = bool(m) and float(m.group(1)) == strain
     before, after = (int(m.group(2)), int(m.group(3))) if ok else (0, 0)
     check(ok and 0 < after < before, f"[ measured ] bonded necks {before} before the cooling, {after} after")
+    # healing: the contacts present since the start of sintering have t_h = t_s
+    line = [l for l in open(os.path.join(cooled, f"log.ts{ts:g}")) if l.startswith("healing:")]
+    m = re.match(r"healing: tau_rep (\S+) s, largest healed fraction of a bond (\S+)", line[-1] if line else "")
+    h, expected = (float(m.group(2)), min(1.0, (ts / float(m.group(1))) ** 0.25)) if m else (0.0, 1.0)
+    check(bool(m) and abs(h - expected) < 1e-9,
+          f"[ measured ] largest healed fraction {h:.12f} = (t_s / tau_rep)^(1/4) = {expected:.12f}")
     if failures:
         print(f"{len(failures)} check(s) failed")
         return 1

@@ -3,7 +3,7 @@
 # layer in a 22 um box (about 5 diameters thick), sintered for 10 and 40 s (n = 1):
 # - the cooled layer (default): sinter/glass, load-controlled, a 20 um tip to
 #   0.2 mN at 0.1 mN/s, unsintered, 10 and 40 s; and at 40 s with the substrate's
-#   constraint during the quench (--cool-strain);
+#   constraint during the quench and healed bonds (--cool-strain, --heal);
 # - --hot: the 110 C law, displacement-controlled to 1 um depth at 0.5 um/s;
 # then check_indentation.py on each. Bad settings of in.indent must end in an ERROR.
 # usage: test.sh LMP OUTDIR
@@ -15,9 +15,10 @@ small=(--lmp "$lmp" --np 2 --natoms 300 --L 22e-6 --radius 20e-6)
 bash "$here/run.sh" "${small[@]}" --out "$out/glass" --layer "$out/layer" --ts "0 10 40" --ref 10 \
   --load 2e-4 --rate 1e-4
 /usr/bin/python3 "$here/check_indentation.py" "$out/glass" 10 40 0
-# the substrate's constraint during the quench, against the same state without it
+# the substrate's constraint during the quench and healed bonds, against the same state
+# without them
 bash "$here/run.sh" "${small[@]}" --out "$out/cooled" --layer "$out/layer" --ts 40 --load 2e-4 --rate 1e-4 \
-  --cool-strain 4.5e-3
+  --cool-strain 4.5e-3 --heal
 /usr/bin/python3 "$here/check_indentation.py" --cooled "$out/cooled" "$out/glass" 40 4.5e-3
 bash "$here/run.sh" --hot "${small[@]}" --out "$out/hot" --layer "$out/layer" --ts "10 40" \
   --speed 0.5e-6 --depth 1e-6
@@ -67,5 +68,7 @@ cool_strain -1e-3|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0
 cool_strain 0.05|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0 and cool_steps >= 1
 cool_steps 0|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0 and cool_steps >= 1
 mode hot -var cool_strain 1e-3|ERROR: in.indent: cool_strain needs the cooled layer (mode glass)
+heal maybe|ERROR: in.indent: heal must be yes or no, not maybe
+mode hot -var heal yes|ERROR: in.indent: heal needs the cooled layer (mode glass)
 CASES
 echo "ok   bad settings end in an ERROR"
