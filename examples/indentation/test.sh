@@ -16,9 +16,9 @@ bash "$here/run.sh" "${small[@]}" --out "$out/glass" --layer "$out/layer" --ts "
   --load 2e-4 --rate 1e-4
 /usr/bin/python3 "$here/check_indentation.py" "$out/glass" 10 40 0
 # the substrate's constraint during the quench and healed bonds, against the same state
-# without them
+# without them, at another site (the layer moved across the box after the cooling)
 bash "$here/run.sh" "${small[@]}" --out "$out/cooled" --layer "$out/layer" --ts 40 --load 2e-4 --rate 1e-4 \
-  --cool-strain 4.5e-3 --heal
+  --cool-strain 4.5e-3 --heal -- -var x_off 2e-6
 /usr/bin/python3 "$here/check_indentation.py" --cooled "$out/cooled" "$out/glass" 40 4.5e-3
 bash "$here/run.sh" --hot "${small[@]}" --out "$out/hot" --layer "$out/layer" --ts "10 40" \
   --speed 0.5e-6 --depth 1e-6
