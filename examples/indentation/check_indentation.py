@@ -33,13 +33,27 @@ import sys
 import numpy as np
 
 
-def main(out, ts_short, ts_long, ts_zero=None):
-    failures = []
+class Checks:
+    """check(ok, text) prints and records each check; result() is the exit status"""
 
-    def check(ok, text):
+    def __init__(self):
+        self.failures = []
+
+    def __call__(self, ok, text):
         print(("ok   " if ok else "FAIL ") + text)
         if not ok:
-            failures.append(text)
+            self.failures.append(text)
+
+    def result(self):
+        if self.failures:
+            print(f"{len(self.failures)} check(s) failed")
+            return 1
+        print("all checks passed")
+        return 0
+
+
+def main(out, ts_short, ts_long, ts_zero=None):
+    check = Checks()
 
     for ts in (ts_short, ts_long) + ((ts_zero,) if ts_zero is not None else ()):
         path = os.path.join(out, f"ts{ts}.txt")
@@ -98,11 +112,7 @@ def main(out, ts_short, ts_long, ts_zero=None):
         check(rec[ts_zero] < rec[ts_short] and rec[ts_zero] < rec[ts_long],
               f"[ measured ] recovered fraction of the depth: unsintered {rec[ts_zero]:.3f}, "
               f"{ts_short} s {rec[ts_short]:.3f}, {ts_long} s {rec[ts_long]:.3f}")
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("all checks passed")
-    return 0
+    return check.result()
 
 
 def main_sites(out, nsites, ref):
@@ -111,12 +121,7 @@ def main_sites(out, nsites, ref):
     sites_summary.csv's mean, standard deviation and ratio of the means (delta method with
     the paired sites' covariance) are those of the per-site table sites.csv, recomputed here"""
     nsites, ref = int(nsites), float(ref)
-    failures = []
-
-    def check(ok, text):
-        print(("ok   " if ok else "FAIL ") + text)
-        if not ok:
-            failures.append(text)
+    check = Checks()
 
     def rows(name):
         with open(os.path.join(out, name)) as f:
@@ -168,11 +173,7 @@ def main_sites(out, nsites, ref):
               and np.isclose(float(row["ratio_se"]), se, atol=1e-4))
         check(ok, f"t_s = {t:g} s: [ measured ] E_red {v1.mean() * 1e-6:.2f} +- {v1.std(ddof=1) * 1e-6:.2f} MPa "
               f"over {v1.size} sites, ratio {ratio:.3f} +- {se:.3f}: the summary's, recomputed")
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("all checks passed")
-    return 0
+    return check.result()
 
 
 def read_dump(path):
@@ -194,12 +195,7 @@ def main_cooled(cooled, plain, ts, strain):
     healing (in.indent -var heal yes), that the largest healed fraction of a bond is that of
     the contacts present since the start, (t_s / tau_rep)^(1/4)"""
     ts, strain = float(ts), float(strain)
-    failures = []
-
-    def check(ok, text):
-        print(("ok   " if ok else "FAIL ") + text)
-        if not ok:
-            failures.append(text)
+    check = Checks()
 
     a, box_a = read_dump(os.path.join(cooled, f"ts{ts:g}_start.dump"))
     b, box_b = read_dump(os.path.join(plain, f"ts{ts:g}_start.dump"))
@@ -222,11 +218,7 @@ def main_cooled(cooled, plain, ts, strain):
     h, expected = (float(m.group(2)), min(1.0, (ts / float(m.group(1))) ** 0.25)) if m else (0.0, 1.0)
     check(bool(m) and abs(h - expected) < 1e-9,
           f"[ measured ] largest healed fraction {h:.12f} = (t_s / tau_rep)^(1/4) = {expected:.12f}")
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("all checks passed")
-    return 0
+    return check.result()
 
 
 if __name__ == "__main__":
