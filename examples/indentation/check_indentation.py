@@ -187,7 +187,8 @@ def read_dump(path):
 
 
 def main_cooled(cooled, plain, ts, strain):
-    """run.sh --cool-strain against the same state tested without it: the particles shrank
+    """run.sh --cool-strain against the same state tested without it: the test starts from
+    zero force after the cooling, the particles shrank
     by exactly the strain (to the dump's 10 digits), the box kept its width, the film
     contracted vertically at least as a free film would (its mean height by the strain;
     the in-plane tension adds its Poisson contraction), and the log counts the bonded
@@ -206,6 +207,11 @@ def main_cooled(cooled, plain, ts, strain):
     check(np.array_equal(box_a[:2], box_b[:2]), "the box kept its width")
     dz, free = np.mean(a[:, 3] - b[:, 3]), -strain * np.mean(b[:, 3])
     check(dz <= free, f"[ measured ] mean height change {dz * 1e9:.1f} nm <= free contraction {free * 1e9:.1f} nm")
+    # the test starts after the cooling as without it: the target force from zero, the tip
+    # at the top surface
+    raw = np.loadtxt(os.path.join(cooled, f"ts{ts:g}.txt"), comments="#", ndmin=2)
+    check(raw[0, 3] == 0.0 and abs(raw[0, 1]) <= 1e-3 * raw[:, 1].max(),
+          f"[ measured ] the test starts from zero: target {raw[0, 3]:.2e} N, force {raw[0, 1]:.2e} N")
     line = [l for l in open(os.path.join(cooled, f"log.ts{ts:g}")) if l.startswith("cooling on the substrate")]
     m = re.match(r"cooling on the substrate: strain (\S+), bonded necks (\d+) before, (\d+) after",
                  line[-1] if line else "")
