@@ -1783,6 +1783,40 @@ def f4_neck(key):
     return num(table(rel)[0 if key == "a" else -1]["x_over_rp"])
 
 
+# Figure 4 cooled on the substrate (figure4.sh --cool-strain 4.5e-3)
+F4CT = IREF + "figure4_cooled/figure4.csv"
+
+
+def f4c(key, col):
+    return value(F4CT, col, film=F4_FILMS[key][0])
+
+
+def f4c_broken(key):
+    return 100 * (1 - f4c(key, "bonded_after") / f4c(key, "bonded_before"))
+
+
+def f4c_force_drop(key):
+    return 100 * (1 - f4c(key, "P_peak") / f4(F4_FILMS[key][0], "P_peak"))
+
+
+rows(
+    I,
+    *[((f"| ({k}) {label} |", "**Cooled on the substrate**"), lambda k=k: f4c(k, "bonded_before"),
+       lambda k=k: f4c_broken(k), lambda k=k: f4c(k, "h_max") * 1e6, lambda k=k: f4c(k, "P_peak") * 1e3,
+       lambda k=k: f4c(k, "recovered"))
+      for k, label in (("a", "unsintered"), ("b", "90 °C"), ("c", "100 °C"), ("d", "110 °C"))],
+)
+claims(
+    I,
+    ("A quarter of the necks of the films below 110 °C break as they cool (their necks are small, x/r_p = "
+     "[[0.037]]–[[0.055]]), and the largest force those films reach on the way to 5 µm falls by [[28]]–[[46]] %; "
+     "the 110 °C film loses [[1.8]] % of its necks and its recovery stays at [[0.357]] ([[0.360]] without).",
+     lambda: f4_neck("a"), lambda: f4_neck("c"), lambda: min(f4c_force_drop(k) for k in "abc"),
+     lambda: max(f4c_force_drop(k) for k in "abc"), lambda: f4c_broken("d"), lambda: f4c("d", "recovered"),
+     lambda: f4("110 C", "recovered")),
+)
+
+
 def f4_stage(name, pattern):
     with open(path(F4 + name)) as f:
         return float(re.search(pattern, f.read()).group(1))
@@ -1790,7 +1824,8 @@ def f4_stage(name, pattern):
 
 def f4_row(key, label):
     film = F4_FILMS[key][0]
-    return (f"| ({key}) {label} |", lambda: f4_neck(key), lambda: f4(film, "h_max") * 1e6,
+    return ((f"| ({key}) {label} |", "| film | x/r_p | depth reached"), lambda: f4_neck(key),
+            lambda: f4(film, "h_max") * 1e6,
             lambda: f4(film, "P_peak") * 1e3, lambda: f4(film, "h_r") * 1e6, lambda: f4(film, "recovered"),
             lambda: f4(film, "crater") * 1e6)
 
