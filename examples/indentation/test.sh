@@ -20,6 +20,11 @@ bash "$here/run.sh" "${small[@]}" --out "$out/glass" --layer "$out/layer" --ts "
 bash "$here/run.sh" "${small[@]}" --out "$out/cooled" --layer "$out/layer" --ts 40 --load 2e-4 --rate 1e-4 \
   --cool-strain 4.5e-3 --heal -- -var x_off 2e-6
 /usr/bin/python3 "$here/check_indentation.py" --cooled "$out/cooled" "$out/glass" 40 4.5e-3
+# healed bonds alone, at another site
+bash "$here/run.sh" "${small[@]}" --out "$out/healed" --layer "$out/layer" --ts 40 --load 2e-4 --rate 1e-4 \
+  --heal -- -var x_off 2e-6
+grep -q "^healing: tau_rep 125.5 s, largest healed fraction" "$out/healed/log.ts40" ||
+  { echo "FAIL --heal alone: no healing line in log.ts40"; exit 1; }
 bash "$here/run.sh" --hot "${small[@]}" --out "$out/hot" --layer "$out/layer" --ts "10 40" \
   --speed 0.5e-6 --depth 1e-6
 /usr/bin/python3 "$here/check_indentation.py" "$out/hot" 10 40
@@ -64,9 +69,10 @@ psg_py 0|ERROR: Illegal sinter/glass normal model: p_y = 0 must be > 0
 control depth -var pmax -1e-3|ERROR: in.indent: pmax (the force limit of depth control) must be > 0, or 0 for none
 control depth -var depth 1e-3|ERROR: in.indent: depth 1e-3 m reaches the base
 end_dump maybe|ERROR: in.indent: end_dump must be yes or no, not maybe
-cool_strain -1e-3|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0 and cool_steps >= 1
-cool_strain 0.05|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0 and cool_steps >= 1
-cool_steps 0|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0 and cool_steps >= 1
+cool_strain -1e-3|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0 and cool_steps an integer >= 1
+cool_strain 0.05|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0 and cool_steps an integer >= 1
+cool_steps 0|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0 and cool_steps an integer >= 1
+cool_steps 2.5|ERROR: in.indent: cool_strain must be in [0, 0.05), t_cool > 0 and cool_steps an integer >= 1
 mode hot -var cool_strain 1e-3|ERROR: in.indent: cool_strain needs the cooled layer (mode glass)
 heal maybe|ERROR: in.indent: heal must be yes or no, not maybe
 mode hot -var heal yes|ERROR: in.indent: heal needs the cooled layer (mode glass)
