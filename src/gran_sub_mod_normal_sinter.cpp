@@ -364,8 +364,9 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     history[0] = delta_p / c.scale;
     history[1] = stiffness<PSI>(delta_p * inv_rp);
     // the healing time of the interface (sinter/glass's bond strength): the contact's
-    // age while it sinters, at the reference temperature of tau_s (dt / a_T: the
-    // reptation time shifts with temperature as the viscosity does)
+    // age while its sintering law is on (also where the volume rule has stopped it), at
+    // the reference temperature of tau_s (dt / a_T: the reptation time shifts with
+    // temperature as the viscosity does)
     if (hot) history[2] += gm->dt * shift;
   }
 

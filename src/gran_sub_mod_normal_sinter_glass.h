@@ -66,7 +66,7 @@ namespace Granular_NS {
     // contact radius, bonded neck radius (or 0); frozen_now: sinter's history converted
     PairView pv;
     double reff, delta0, a0, flag, Fel, a, a_bond;
-    double healed, strength;    // healed fraction; the bond's tensile strength healed sigma_b pi a_0^2
+    double healed, strength;    // healed fraction h; the bond's strength h sigma_b pi a_0^2
     bool frozen_now;
 
     double frozen_rest_overlap(const double *history) const;

@@ -116,7 +116,7 @@ void GranSubModRollingNeck::calculate_forces()
 
   // the limit of |f_r| = M / R_eff: the contact opens at its edge, where the bending
   // stress 4 M / (pi a^3) exceeds the mean pressure F / (pi a^2) plus, for a bonded
-  // neck of sinter/glass, its strength sigma_b: M = a (F + sigma_b pi a_0^2) / 4
+  // neck of sinter/glass, its strength h sigma_b: M = a (F + h sigma_b pi a_0^2) / 4
   const double Fhold = sinter ? sinter->holding_force() : gm->normal_model->get_fncrit();
   // sds limits |f_r| to mu F_ncrit; F_ncrit = 0 only where Fhold = 0 (no compression and
   // no bond; sinter/glass without friction counts its bond in F_ncrit)

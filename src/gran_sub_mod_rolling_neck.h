@@ -32,7 +32,7 @@ namespace Granular_NS {
      on LAMMPS's rolling displacement (xi = R_eff theta, M = R_eff |f_r|):
      k_r = 4/3 E* a^3 / R_eff^2, a the contact radius of the normal model.
      The moment is limited where the contact opens at its edge: a F / 4 under a
-     compressive force F, plus the bending strength sigma_b pi a_0^3 / 4 of a bonded
+     compressive force F, plus the bending strength h sigma_b pi a_0^3 / 4 of a bonded
      neck of sinter/glass.
 
      coefficients: E* (NULL: from the normal model's E and nu), x_r (damping: x_r
