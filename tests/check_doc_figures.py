@@ -1951,6 +1951,87 @@ claims(
 )
 
 
+# cooling on the substrate and healed bonds (run.sh --cool-strain 4.5e-3 --heal): 12 sites
+# with both, and each alone on 6 of them; the per-site tables keyed by the site's offset
+CH = IREF + "cooling_healing/"
+
+
+def ch_sites(folder):
+    """{(t_s, (x, y) in nm): row of sites.csv} of a folder of run.sh --sites"""
+    offsets = np.loadtxt(path(folder + "sites_offsets.txt"), ndmin=2)
+    out = {}
+    for r in table(folder + "sites.csv"):
+        x, y = offsets[int(r["site"]) - 1]
+        out[(float(r["t_s_s"]), (round(x * 1e9), round(y * 1e9)))] = r
+    return out
+
+
+CH_SIX = sorted({k for (_, k) in ch_sites(CH + "cool/")})
+
+
+def ch_stat(folder, six=False):
+    """per t_s: mean and sd of E_red, mean recovered, mean share of necks broken by the
+    cooling; and the ratio of the means 180 s / 20 s with its paired standard error"""
+    import indentation_sites  # noqa: E402  (the summary's own ratio, delta method)
+    d = ch_sites(folder)
+    keys = [k for (t, k) in d if t == 20 and (not six or k in CH_SIX)]
+    st = {}
+    for t in (20.0, 180.0):
+        e = np.array([num(d[(t, k)]["E_red_Pa"]) for k in keys])
+        broken = [1 - num(d[(t, k)]["bonded_after"]) / num(d[(t, k)]["bonded_before"]) for k in keys
+                  if "bonded_before" in d[(t, k)] and math.isfinite(num(d[(t, k)]["bonded_before"]))]
+        st[t] = dict(E=e.mean() / 1e6, sE=e.std(ddof=1) / 1e6, n=len(keys),
+                     rec=np.mean([num(d[(t, k)]["recovered"]) for k in keys]),
+                     broken=100 * np.mean(broken) if broken else math.nan)
+    ratio, se, _ = indentation_sites.ratio_of_means([dict(E_red=num(d[(180.0, k)]["E_red_Pa"])) for k in keys],
+                                                  [dict(E_red=num(d[(20.0, k)]["E_red_Pa"])) for k in keys], False)
+    st["ratio"], st["se"] = ratio, se
+    return st
+
+
+def ch_row(label, folder, six, cooled):
+    st = lambda: ch_stat(folder, six)  # noqa: E731
+    figs = [lambda: st()[20.0]["n"]]
+    if cooled:
+        figs += [lambda: st()[20.0]["broken"], lambda: st()[180.0]["broken"]]
+    figs += [lambda: st()[20.0]["E"], lambda: st()[20.0]["sE"], lambda: st()[180.0]["E"], lambda: st()[180.0]["sE"],
+             lambda: st()[20.0]["rec"], lambda: st()[180.0]["rec"], lambda: st()["ratio"], lambda: st()["se"]]
+    return ((f"| {label} |", "### Cooled on the substrate, healed bonds"), *figs)
+
+
+rows(I, ch_row("the model (`reference/sites`)", SITES12, False, False),
+     ch_row("cooled and healed", CH + "both/", False, True),
+     ch_row("the model, on 6 of the sites", SITES12, True, False),
+     ch_row("cooled", CH + "cool/", True, True),
+     ch_row("healed", CH + "heal/", True, False),
+     ch_row("cooled and healed, on the 6", CH + "both/", True, True))
+
+
+TAU_REP = wlf.potentials(path("potentials/ps_110C_r1.5um.lmp"))["ps_taurep"]
+claims(
+    I,
+    ("The cooling on the substrate breaks [[16.6]] % of the bonded necks of the 20 s layer and [[5.1]] % of the "
+     "180 s layer's. With healing, the strongest bond of the 20 s layer has h = (20 s / [[125.5]] s)^(1/4) = "
+     "[[0.632]],", lambda: ch_stat(CH + "both/")[20.0]["broken"], lambda: ch_stat(CH + "both/")[180.0]["broken"],
+     lambda: TAU_REP, lambda: (20 / TAU_REP) ** 0.25),
+    ("not met** with both, [[1.48]] ± [[0.14]] (the model: [[1.49]] ± [[0.17]]).",
+     lambda: ch_stat(CH + "both/")["ratio"], lambda: ch_stat(CH + "both/")["se"],
+     lambda: s12(180, "ratio_of_means"), lambda: s12(180, "ratio_se")),
+    ("weakens the 20 s necks (h ≤ [[0.632]]) and lowers the 20 s film's recovery from [[0.27]] to [[0.19]] on the 6 "
+     "sites, while its E_red rises from [[225]] to [[240]] MPa:", lambda: (20 / TAU_REP) ** 0.25,
+     lambda: ch_stat(SITES12, True)[20.0]["rec"], lambda: ch_stat(CH + "heal/", True)[20.0]["rec"],
+     lambda: ch_stat(SITES12, True)[20.0]["E"], lambda: ch_stat(CH + "heal/", True)[20.0]["E"]),
+    ("breaks [[13.0]] % of the 20 s necks ([[4.8]] % at 180 s) before the test; the 20 s recovery falls from "
+     "[[0.27]] to [[0.23]], E_red moves by less than [[2]] %.", lambda: ch_stat(CH + "cool/", True)[20.0]["broken"],
+     lambda: ch_stat(CH + "cool/", True)[180.0]["broken"], lambda: ch_stat(SITES12, True)[20.0]["rec"],
+     lambda: ch_stat(CH + "cool/", True)[20.0]["rec"],
+     lambda: math.ceil(max(abs(ch_stat(CH + "cool/", True)[t]["E"] / ch_stat(SITES12, True)[t]["E"] - 1)
+                           for t in (20.0, 180.0)) * 100)),
+    ("**Both** break [[16.6]] % of the 20 s necks (the healed strength is lower) and lower the 20 s recovery to "
+     "[[0.15]],", lambda: ch_stat(CH + "both/", True)[20.0]["broken"], lambda: ch_stat(CH + "both/", True)[20.0]["rec"]),
+)
+
+
 def s12_run():
     """(tests run, minutes) of the reference call: its progress lines and its time"""
     with open(path(SITES12 + "run.txt")) as f:
