@@ -162,7 +162,10 @@ double GranSubModNormalSinterGlass::calculate_contact_radius()
   flag = (frozen_now || history[1] == BONDED) ? BONDED : OPEN;
   a0 = rest_neck(delta0);
   const double t_h = history[2];
-  healed = (tau_rep <= 0.0 || t_h >= tau_rep) ? 1.0 : ((t_h > 0.0) ? sqrt(sqrt(t_h / tau_rep)) : 0.0);
+  if (tau_rep <= 0.0 || t_h >= tau_rep)
+    healed = 1.0;
+  else
+    healed = (t_h > 0.0) ? sqrt(sqrt(t_h / tau_rep)) : 0.0;
   Fel = elastic_force(pv.delta, delta0, a0, flag);
   a = contact_radius(pv.delta, delta0, a0, flag);
   if (Fel > p_y * MY_PI * a * a) flatten();

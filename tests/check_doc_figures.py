@@ -23,6 +23,7 @@ timing tables and loop times of LAMMPS logs, benchmark tables, and the project's
 own formulas (tools/frenkel.py, tools/wlf.py).
 """
 import csv
+import functools
 import math
 import os
 import re
@@ -36,6 +37,7 @@ sys.dont_write_bytecode = True    # ctest runs this in the source tree
 sys.path.insert(0, os.path.join(TOP, "tools"))
 import frenkel as frenkel_tools  # noqa: E402  (Frenkel, modified Frenkel, the free pair)
 import wlf  # noqa: E402  (the WLF shift of sinter/wlf, the heating protocol's equivalent time)
+import indentation_sites  # noqa: E402  (the sites summary's ratio of the means, delta method)
 
 
 # ---- readers ----------------------------------------------------------------------
@@ -1969,10 +1971,10 @@ def ch_sites(folder):
 CH_SIX = sorted({k for (_, k) in ch_sites(CH + "cool/")})
 
 
+@functools.lru_cache(maxsize=None)
 def ch_stat(folder, six=False):
     """per t_s: mean and sd of E_red, mean recovered, mean share of necks broken by the
     cooling; and the ratio of the means 180 s / 20 s with its paired standard error"""
-    import indentation_sites  # noqa: E402  (the summary's own ratio, delta method)
     d = ch_sites(folder)
     keys = [k for (t, k) in d if t == 20 and (not six or k in CH_SIX)]
     st = {}

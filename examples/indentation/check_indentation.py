@@ -212,14 +212,16 @@ def main_cooled(cooled, plain, ts, strain):
     raw = np.loadtxt(os.path.join(cooled, f"ts{ts:g}.txt"), comments="#", ndmin=2)
     check(raw[0, 3] == 0.0 and abs(raw[0, 1]) <= 1e-3 * raw[:, 1].max(),
           f"[ measured ] the test starts from zero: target {raw[0, 3]:.2e} N, force {raw[0, 1]:.2e} N")
-    line = [l for l in open(os.path.join(cooled, f"log.ts{ts:g}")) if l.startswith("cooling on the substrate")]
+    with open(os.path.join(cooled, f"log.ts{ts:g}")) as f:
+        log = f.readlines()
+    line = [l for l in log if l.startswith("cooling on the substrate")]
     m = re.match(r"cooling on the substrate: strain (\S+), bonded necks (\d+) before, (\d+) after",
                  line[-1] if line else "")
     ok = bool(m) and float(m.group(1)) == strain
     before, after = (int(m.group(2)), int(m.group(3))) if ok else (0, 0)
     check(ok and 0 < after < before, f"[ measured ] bonded necks {before} before the cooling, {after} after")
     # healing: the contacts present since the start of sintering have t_h = t_s
-    line = [l for l in open(os.path.join(cooled, f"log.ts{ts:g}")) if l.startswith("healing:")]
+    line = [l for l in log if l.startswith("healing:")]
     m = re.match(r"healing: tau_rep (\S+) s, largest healed fraction of a bond (\S+)", line[-1] if line else "")
     h, expected = (float(m.group(2)), min(1.0, (ts / float(m.group(1))) ** 0.25)) if m else (0.0, 1.0)
     check(bool(m) and abs(h - expected) < 1e-9,
