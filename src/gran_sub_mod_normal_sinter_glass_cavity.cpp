@@ -59,10 +59,14 @@ void GranSubModNormalSinterGlassCavity::read_pressure_limit(double c)
    p_m(a) = Y min(3, max(1.1, 2/3 (1 + ln(E* a / (3 Y R_eff)))))
 ------------------------------------------------------------------------- */
 
+// the arguments x at which the cavity term reaches 1.1 and 3: outside them no log is taken
+static const double X_FIRST_YIELD = exp(1.5 * GranSubModNormalSinterGlassCavity::FIRST_YIELD - 1.0);
+static const double X_FULLY_PLASTIC = exp(1.5 * GranSubModNormalSinterGlassCavity::FULLY_PLASTIC - 1.0);
+
 double GranSubModNormalSinterGlassCavity::pressure_limit(double a) const
 {
   const double x = Estar * a / (3.0 * Y * reff);
-  double c = FIRST_YIELD;
-  if (x > 0.0) c = fmax(FIRST_YIELD, fmin(FULLY_PLASTIC, 2.0 / 3.0 * (1.0 + log(x))));
-  return c * Y;
+  if (x <= X_FIRST_YIELD) return FIRST_YIELD * Y;
+  if (x >= X_FULLY_PLASTIC) return FULLY_PLASTIC * Y;
+  return fmax(FIRST_YIELD, fmin(FULLY_PLASTIC, 2.0 / 3.0 * (1.0 + log(x)))) * Y;
 }

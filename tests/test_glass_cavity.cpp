@@ -61,10 +61,9 @@ TEST_P(CavityContact, NewContactFlattensAtTheCavityPressure)
     if (d0 == before) continue;
     // flattened on this step: the mean pressure is the limit at the contact's radius
     const double a = CAVITY.radius(d, d0, false), c = f / (M_PI * a * a * CAVITY.Y);
-    const double cavity =
-        2.0 / 3.0 * (1.0 + std::log(CAVITY.estar() * a / (3.0 * CAVITY.Y * CAVITY.reff())));
-    max_perr = std::max(max_perr, std::fabs(c / std::clamp(cavity, 1.1, 3.0) - 1.0));
-    regime[cavity <= 1.1 ? 0 : (cavity >= 3.0 ? 2 : 1)]++;
+    const double limit = CAVITY.limit(a) / CAVITY.Y;
+    max_perr = std::max(max_perr, std::fabs(c / limit - 1.0));
+    regime[limit < 1.1 * (1 + 1e-12) ? 0 : (limit > 3.0 * (1 - 1e-12) ? 2 : 1)]++;
   }
   const std::string what = wall ? "sphere on a wall" : "two spheres";
   report("sinter/glass/cavity, new contact of " + what + ": max relative force error", max_err);

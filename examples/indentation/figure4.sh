@@ -23,6 +23,9 @@
 #   --cool-strain E     before the test the particles shrink by E against the box held at
 #                       its width: the substrate's constraint during the quench
 #                       (4.5e-3 for PS on glass; default 0: none)
+#   --press P           films dried from a dispersion: the deposit's top pressed at P Pa
+#                       before heating, or 'capillary' (12.9 gamma / r of water's menisci,
+#                       4.6e5 Pa at r = 2 um; examples/size/run.sh --press; default 0)
 #   --heal              bond strengths healed with the contact time (in.indent -var heal)
 #   --yield cavity      each contact flattens at the pressure of its own geometry
 #                       (in.indent -var yield; default fixed)
@@ -35,7 +38,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 python=/usr/bin/python3
 lmp=$top/build/lmp out=$here/out/figure4 jobs=$(nproc) films="unsintered 90 100 110" radius=2
-natoms=4000 hold=60 depth=5e-6 force_limit=4e-3 speed=0.5e-6 tip=63.5e-6 tc=0.01 cool=0 heal=no yield=fixed
+natoms=4000 hold=60 depth=5e-6 force_limit=4e-3 speed=0.5e-6 tip=63.5e-6 tc=0.01 cool=0 heal=no yield=fixed press=0
 
 if [ "${1:-}" = __job ]; then
   # one indentation (the settings come from the main call)
@@ -74,6 +77,7 @@ while [ $# -gt 0 ]; do
     --tip) tip=$2; shift 2 ;;
     --cool-strain) cool=$2; shift 2 ;;
     --heal) heal=yes; shift ;;
+    --press) press=$2; shift 2 ;;
     --yield) yield=$2; shift 2 ;;
     -h|--help) sed -n '2,/^set -e/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) echo "ERROR: figure4.sh: unknown option $1 (--help lists them)" >&2; exit 2 ;;
@@ -89,6 +93,8 @@ positive --force-limit "$force_limit"
 positive --speed "$speed"
 positive --tip "$tip"
 case $yield in fixed | cavity) ;; *) echo "ERROR: figure4.sh: --yield is fixed or cavity, not '$yield'" >&2; exit 2 ;; esac
+[ "$press" = capillary ] || "$python" -c "import sys; sys.exit(0 if float('$press') >= 0 else 1)" 2>/dev/null ||
+  { echo "ERROR: figure4.sh: --press must be 'capillary' or a number >= 0, not '$press'" >&2; exit 2; }
 temps=""
 for f in $films; do
   case $f in
@@ -106,12 +112,13 @@ start=$(date +%s)
 # the films: deposited and heated as Figure 3's (held at their width on the substrate);
 # films of other settings in OUT are not reused
 films_stamp="radius $radius natoms $natoms hold $hold tc $tc"
+[ "$press" = 0 ] || films_stamp+=" press $press"
 if [ -f "$out/films_settings" ] && [ "$(cat "$out/films_settings")" != "$films_stamp" ]; then
   echo "ERROR: figure4.sh: $out holds films of other settings ($(cat "$out/films_settings")): use another --out" >&2
   exit 2
 fi
 bash "$top/examples/size/run.sh" --lmp "$lmp" --out "$out/size" --radii "$radius" --temps "$temps" \
-  --natoms "$natoms" --hold "$hold" --tc "$tc" --jobs "$jobs" --split no --heat-only
+  --natoms "$natoms" --hold "$hold" --tc "$tc" --jobs "$jobs" --press "$press" --split no --heat-only
 echo "$films_stamp" > "$out/films_settings"
 setup=$("$python" "$top/tools/size_series.py" setup --radius "$radius" --natoms "$natoms") || exit 1
 eval "$setup"

@@ -2,6 +2,8 @@
 """Checks of a (shortened) size series, examples/size/run.sh: ctest example_size.
 
 usage: check_size.py OUTDIR [--hold S]
+       check_size.py OUTDIR --dried POURED_OUTDIR
+
 
 - the parameter sets follow the generator's laws across radii and temperatures
   (f_a ~ r, tau_1 ~ r, the WLF shift between temperatures);
@@ -13,11 +15,22 @@ usage: check_size.py OUTDIR [--hold S]
 - the smaller particles have the larger necks (x/r_p) at every temperature;
 - at 110 C every layer carried the load and E_red is finite and positive, and
   it exceeds E_red at 100 C where that layer carried it too.
+
+With --dried, OUTDIR is a series run with --press capillary (and any of --cool-strain,
+--heal, --yield cavity; its OUTDIR/settings) beside POURED_OUTDIR, the same particles
+poured, and the checks are, for every radius of OUTDIR:
+- the plate held 12.9 gamma / r (gamma = 0.072 N/m) to 1 %, and the pressed deposit is
+  thinner than the poured one and at rest (mean speed < 1e-7 m/s);
+- every test log shows the settings: the cooling strain and the necks it broke, the
+  healing time, and the contact law of the yield pressure (sinter/glass/cavity or
+  sinter/glass) for the layer and the tip.
 """
 import argparse
 import csv
+import glob
 import math
 import os
+import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -39,11 +52,61 @@ def rows(path):
             line for line in f if not line.startswith("#"))]
 
 
+def logged(pattern, path):
+    m = re.search(pattern, open(path).read(), re.M)
+    return m.groups() if m else None
+
+
+def check_dried(out, poured):
+    settings = dict(re.findall(r"(\w+) (\S+)", open(os.path.join(out, "settings")).read()))
+    check(settings["press"] == "capillary", f"{out} was pressed at the capillary pressure")
+    for d in sorted(glob.glob(os.path.join(out, "r*"))):
+        r = float(os.path.basename(d)[1:])
+        target = 12.9 * 0.072 / (r * 1e-6)
+        dep = os.path.join(d, "log.deposit")
+        p = logged(r"^pressed: plate at (\S+) Pa \(target (\S+) Pa\)", dep)
+        v = logged(r"^pressed deposit at rest: .* mean speed (\S+) m/s", dep)
+        t1 = logged(r"^deposited: .*mean delta_p/r_p (\S+), thickness (\S+) m", dep)
+        t0 = logged(r"^deposited: .*thickness (\S+) m", os.path.join(poured, os.path.basename(d), "log.deposit"))
+        if not (p and v and t1 and t0):
+            check(False, f"r = {r:g} um: the 'pressed:', 'at rest' and 'deposited:' lines in {dep} and the poured log")
+            continue
+        check(abs(float(p[1]) / target - 1) < 5e-4 and abs(float(p[0]) / target - 1) < 0.01,
+              f"r = {r:g} um: the plate held {float(p[0]):.4g} Pa, 12.9 gamma / r = {target:.4g} Pa")
+        check(float(t1[1]) < float(t0[0]) and float(v[0]) < 1e-7,
+              f"r = {r:g} um: the pressed deposit is thinner ({t0[0]} -> {t1[1]} m) and at rest ({v[0]} m/s)")
+        print(f"note: r = {r:g} um: the pressed deposit's mean delta_p/r_p is {t1[0]}")
+        for log in sorted(glob.glob(os.path.join(d, "log.T*_site*"))):
+            check_test_log(log, settings)
+
+
+def check_test_log(log, settings):
+    name = os.path.relpath(log, os.path.dirname(os.path.dirname(log)))
+    cool = logged(r"^cooling on the substrate: strain (\S+), bonded necks (\d+) before, (\d+) after", log)
+    if float(settings["cool"]) > 0:
+        check(cool is not None and float(cool[0]) == float(settings["cool"]) and int(cool[2]) <= int(cool[1]),
+              f"{name}: cooled by {settings['cool']}, necks {cool[1] if cool else '?'} -> {cool[2] if cool else '?'}")
+    else:
+        check(cool is None, f"{name}: not cooled")
+    heal = logged(r"^healing: tau_rep (\S+) s, largest healed fraction of a bond (\S+)", log)
+    check((heal is not None) == (settings["heal"] == "yes") and (heal is None or 0 < float(heal[1]) <= 1),
+          f"{name}: healing {'with tau_rep ' + heal[0] + ' s' if heal else 'off'}")
+    law = "sinter/glass/cavity" if settings["yield"] == "cavity" else "sinter/glass"
+    layer = logged(r"^pair_coeff\s+\* \* (\S+) \d", log)
+    tip = logged(r"^fix\s+tip all wall/gran/region granular (\S+) \d", log)
+    check(layer == (law,) and tip == (law,), f"{name}: the layer's and the tip's contacts use {law}")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
     ap.add_argument("--hold", type=float, default=60.0)
+    ap.add_argument("--dried", metavar="POURED_OUTDIR")
     a = ap.parse_args()
+    if a.dried:
+        check_dried(a.out, a.dried)
+        print(f"{len(failures)} check(s) failed" if failures else "all checks passed")
+        return 1 if failures else 0
     table = rows(os.path.join(a.out, "size.csv"))
     radii = sorted({r["r_um"] for r in table})
     temps = sorted({r["T_C"] for r in table})

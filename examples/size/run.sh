@@ -24,6 +24,17 @@
 #                     particle fills its Voronoi cell; needs --model growth)
 #   --split no        skip the runs without viscous sintering at 105 and 110 C (with
 #                     --heat-only)
+#   --press P         the deposits dried from a dispersion: their top pressed at P Pa
+#                     before heating (examples/layer/in.deposit -var press), or
+#                     'capillary': at each radius the Laplace pressure of water's menisci
+#                     in the pores of the top layer, 12.9 gamma / r (gamma = 0.072 N/m;
+#                     default 0: poured)
+#   --cool-strain E   before each test the particles shrink by E against the box held at
+#                     its width, the substrate's constraint during the quench (in.indent
+#                     -var cool_strain; 4.5e-3 for PS on glass; default 0)
+#   --heal            bond strengths healed with the contact time (in.indent -var heal)
+#   --yield cavity    each contact flattens at the pressure of its own geometry
+#                     (in.indent -var yield; default fixed)
 #   --heat-only       stop after the heating runs (no indentation, no summary): the
 #                     quenched layers OUT/rR/TT_quenched.restart for another test
 #                     (examples/indentation/figure4.sh)
@@ -36,11 +47,12 @@ top=$(cd "$here/../.." && pwd)
 python=/usr/bin/python3
 lmp=$top/build/lmp out=$here/out jobs=$(nproc) radii="0.25 0.5 0.75 1.5 2"
 temps="90 95 100 105 110" natoms=1000 sites=3 hold=60 tc=0.01 model=sinter limit=phi
-split=yes heat_only=0
+split=yes heat_only=0 press=0 cool=0 heal=no yield=fixed
 if [ "${1:-}" = __job ]; then
   # a job of the stages below: the settings come from the main call
   job=1; shift
   lmp=$SIZE_LMP out=$SIZE_OUT natoms=$SIZE_NATOMS hold=$SIZE_HOLD tc=$SIZE_TC model=$SIZE_MODEL limit=$SIZE_LIMIT
+  press=$SIZE_PRESS cool=$SIZE_COOL heal=$SIZE_HEAL yield=$SIZE_YIELD
 else
   job=0
 fi
@@ -58,6 +70,10 @@ while [ $job = 0 ] && [ $# -gt 0 ]; do
     --model) model=$2; shift 2 ;;
     --limit) limit=$2; shift 2 ;;
     --split) split=$2; shift 2 ;;
+    --press) press=$2; shift 2 ;;
+    --cool-strain) cool=$2; shift 2 ;;
+    --heal) heal=yes; shift ;;
+    --yield) yield=$2; shift 2 ;;
     --heat-only) heat_only=1; shift ;;
     -h|--help) sed -n '2,/^set -e/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) echo "ERROR: run.sh: unknown option $1 (--help lists them)" >&2; exit 2 ;;
@@ -75,10 +91,14 @@ if [ $job = 1 ]; then
   case $what in
     deposit)
       params=$out/params/ps_90C_r${r}um.lmp
+      # the plate's speed scales with r, as its travel does (5 um/s at r = 1.5 um)
+      P=$press; [ "$press" = capillary ] && P=$("$python" -c "print('%.4g' % (12.9 * 0.072 / ($r * 1e-6)))")
       "$lmp" -in "$top/examples/layer/in.deposit" -log log.deposit -screen none \
         -var potentials "$top/potentials" -var params "$params" -var natoms "$natoms" \
-        -var L "$L" -var dt "$dt" -var restart deposit.restart
-      echo "[size] r = $r um: deposited $natoms particles, box $L m ($(( $(date +%s) - t0 )) s)" ;;
+        -var L "$L" -var dt "$dt" -var restart deposit.restart \
+        -var press "$P" -var press_speed "$("$python" -c "print(5e-6 * $r / 1.5)")"
+      how=""; [ "$P" = 0 ] || how=", pressed at $P Pa"
+      echo "[size] r = $r um: deposited $natoms particles$how, box $L m ($(( $(date +%s) - t0 )) s)" ;;
     heat)
       T=$3 extra=(-var growth no) name=T$3
       [ "$model" = growth ] && extra=(-var growth yes -var limit "$limit")
@@ -98,7 +118,8 @@ if [ $job = 1 ]; then
         -var potentials "$top/potentials" -var params "$params" -var glass_params "$params" \
         -var restart "T${T}_quenched.restart" -var name "$name" -var dt "$dt" -var R "$R_tip" \
         -var load "$load" -var rate "$rate" -var S_floor "$S_floor" -var v_max "$v_max" \
-        -var x_off "${off[0]}" -var y_off "${off[1]}"
+        -var x_off "${off[0]}" -var y_off "${off[1]}" -var cool_strain "$cool" -var heal "$heal" \
+        -var yield "$yield"
       "$python" "$top/tools/indentation.py" depth --disc "$disc" --spacing "$spacing" \
         "$name.txt" "${name}_start.dump" "${name}_fd.txt" > /dev/null
       rm -f "${name}_start.dump" "${name}_deepest.dump"
@@ -120,9 +141,25 @@ case $model/$limit in
   sinter/volume) echo "ERROR: run.sh: --limit volume needs radii that grow (--model growth)" >&2; exit 2 ;;
   *) echo "ERROR: run.sh: --model sinter or growth, --limit phi or volume (got $model, $limit)" >&2; exit 2 ;;
 esac
+number_at_least() { "$python" -c "import sys; sys.exit(0 if $3 <= float('$2') < $4 else 1)" 2>/dev/null ||
+  { echo "ERROR: run.sh: $1 must be a number in [$3, $4), not '$2'" >&2; exit 2; }; }
+[ "$press" = capillary ] || number_at_least --press "$press" 0 1e12
+number_at_least --cool-strain "$cool" 0 0.05
+case $yield in fixed | cavity) ;; *) echo "ERROR: run.sh: --yield is fixed or cavity, not '$yield'" >&2; exit 2 ;; esac
 mkdir -p "$out/params"
 out=$(cd "$out" && pwd)
+# outputs are reused by name: a folder made with other settings is not mixed with these
+# (a folder without the file holds the defaults)
+stamp="press $press model $model limit $limit natoms $natoms hold $hold tc $tc | cool $cool heal $heal yield $yield"
+old="press 0 model $model limit $limit natoms $natoms hold $hold tc $tc | cool 0 heal no yield fixed"
+[ -f "$out/settings" ] && old=$(cat "$out/settings")
+if [ "$old" != "$stamp" ] && [ -n "$(ls "$out"/r*/*.restart 2> /dev/null)" ]; then
+  echo "ERROR: run.sh: $out holds cases made with other settings ($old): use another --out" >&2
+  exit 2
+fi
+echo "$stamp" > "$out/settings"
 export SIZE_LMP=$lmp SIZE_OUT=$out SIZE_NATOMS=$natoms SIZE_HOLD=$hold SIZE_TC=$tc SIZE_MODEL=$model SIZE_LIMIT=$limit
+export SIZE_PRESS=$press SIZE_COOL=$cool SIZE_HEAL=$heal SIZE_YIELD=$yield
 start=$(date +%s)
 
 # parameter sets: one per radius and temperature (90 C also deposits the layer), made

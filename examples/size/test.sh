@@ -2,7 +2,8 @@
 # ctest example_size: the size series shortened: r = 0.25 and 1.5 um, T_hold = 100
 # and 110 C, 300 particles, 20 s hold, one indentation site, two cases at a time;
 # the checks of check_size.py; a second call reuses every state (no LAMMPS run);
-# bad settings end in an ERROR.
+# a film dried from a dispersion with every option of the cooled test (check_size.py
+# --dried); bad settings end in an ERROR.
 # usage: test.sh LMP OUTDIR
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -21,14 +22,23 @@ if grep -q "start:" "$out/second.txt"; then
 fi
 echo "ok: the second call reused every state"
 
+# a film dried from a dispersion, cooled on the substrate, healed, each contact at its
+# own yield pressure: r = 1.5 um at 100 C beside the poured one above
+dried=(--lmp "$lmp" --out "$out/dried" --radii 1.5 --temps 100 --natoms 300 --sites 1 --hold 20
+  --jobs 2 --press capillary --cool-strain 4.5e-3 --heal --yield cavity)
+bash "$here/run.sh" "${dried[@]}" > "$out/dried.txt"
+/usr/bin/python3 "$here/check_size.py" "$out/dried" --dried "$out/series"
+
 # bad settings
 while IFS='|' read -r bad message; do
-  if bash "$here/run.sh" --lmp "$lmp" --out "$out/bad" $bad > "$out/bad.log" 2>&1; then
+  case $bad in --out*) ;; *) bad="--out $out/bad $bad" ;; esac
+  if bash "$here/run.sh" --lmp "$lmp" $bad > "$out/bad.log" 2>&1; then
     echo "FAIL $bad: run.sh did not stop"; exit 1
   fi
-  grep -q "$message" "$out/bad.log" || { echo "FAIL $bad: no '$message'"; cat "$out/bad.log"; exit 1; }
+  grep -qF "$message" "$out/bad.log" || { echo "FAIL $bad: no '$message'"; cat "$out/bad.log"; exit 1; }
   echo "ok: $bad -> $message"
-done <<'CASES'
+done <<CASES
+--out $out/series --heal|ERROR: run.sh: $out/series holds cases made with other settings
 --sites 4|ERROR: run.sh: --sites must be 1, 2 or 3
 --bogus 1|ERROR: run.sh: unknown option --bogus
 --limit volume|ERROR: run.sh: --limit volume needs radii that grow (--model growth)
@@ -37,5 +47,9 @@ done <<'CASES'
 --radii -1|radius -1um: must be > 0
 --split no|ERROR: run.sh: --split no needs --heat-only
 --split maybe --heat-only|ERROR: run.sh: --split must be yes or no, not maybe
+--press -1|ERROR: run.sh: --press must be a number in [0, 1e12), not '-1'
+--press dry|ERROR: run.sh: --press must be a number in [0, 1e12), not 'dry'
+--cool-strain 0.05|ERROR: run.sh: --cool-strain must be a number in [0, 0.05), not '0.05'
+--yield soft|ERROR: run.sh: --yield is fixed or cavity, not 'soft'
 CASES
 echo "example_size: all checks passed"
