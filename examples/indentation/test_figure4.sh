@@ -24,6 +24,19 @@ if grep -q "start:" "$out/second.txt"; then
 fi
 echo "ok: the second call reused every state"
 
+# extra in.indent settings after '--' reach the test (before the script's own: LAMMPS
+# keeps the first -var of a name), and are part of the test's stamp
+bash "$here/figure4.sh" "${short[@]}" --films unsintered -- -var tip_yield cavity > "$out/third.txt"
+grep -q "made with other settings: redone" "$out/third.txt" ||
+  { echo "FAIL: the test with an extra -var was not redone"; cat "$out/third.txt"; exit 1; }
+grep -q "extra -var tip_yield cavity" "$out/study/indent_settings" ||
+  { echo "FAIL: the stamp does not hold the extra -var"; exit 1; }
+grep -q "^fix *tip all wall/gran/region granular sinter/glass/cavity" "$out/study/log.unsintered" ||
+  { echo "FAIL: -var tip_yield cavity did not reach the tip's contact law"; grep "^fix *tip" "$out/study/log.unsintered"; exit 1; }
+grep -q "^pair_coeff.* sinter/glass " "$out/study/log.unsintered" ||
+  { echo "FAIL: the layer's contacts should keep the fixed yield pressure"; exit 1; }
+echo "ok: -- -var tip_yield cavity reached the tip's contacts only, and the stamp"
+
 # bad settings; the last one reuses the study's films and fails in in.indent
 while IFS='|' read -r bad message; do
   if bash "$here/figure4.sh" --lmp "$lmp" --natoms 300 --hold 5 --tip 20e-6 --jobs 1 $bad > "$out/bad.log" 2>&1; then
@@ -43,17 +56,4 @@ done <<CASES
 --out $out/bad --press -1|ERROR: figure4.sh: --press must be 'capillary' or a number >= 0, not '-1'
 --out $out/study --films unsintered --depth 1e-3|ERROR: in.indent: depth 1e-3 m reaches the base
 CASES
-# extra in.indent settings after '--' reach the test (before the script's own: LAMMPS
-# keeps the first -var of a name), and are part of the test's stamp
-bash "$here/figure4.sh" "${short[@]}" --films unsintered -- -var tip_yield cavity > "$out/third.txt"
-grep -q "made with other settings: redone" "$out/third.txt" ||
-  { echo "FAIL: the test with an extra -var was not redone"; cat "$out/third.txt"; exit 1; }
-grep -q "extra -var tip_yield cavity" "$out/study/indent_settings" ||
-  { echo "FAIL: the stamp does not hold the extra -var"; exit 1; }
-grep -q "^fix *tip all wall/gran/region granular sinter/glass/cavity" "$out/study/log.unsintered" ||
-  { echo "FAIL: -var tip_yield cavity did not reach the tip's contact law"; grep "^fix *tip" "$out/study/log.unsintered"; exit 1; }
-grep -q "^pair_coeff.* sinter/glass " "$out/study/log.unsintered" ||
-  { echo "FAIL: the layer's contacts should keep the fixed yield pressure"; exit 1; }
-echo "ok: -- -var tip_yield cavity reached the tip's contacts only, and the stamp"
-
 echo "example_figure4: all checks passed"

@@ -4,7 +4,6 @@
 usage: check_size.py OUTDIR [--hold S]
        check_size.py OUTDIR --dried POURED_OUTDIR
 
-
 - the parameter sets follow the generator's laws across radii and temperatures
   (f_a ~ r, tau_1 ~ r, the WLF shift between temperatures);
 - every heating run followed the protocol: it starts at T_hold - 10 C, holds,
@@ -19,11 +18,14 @@ usage: check_size.py OUTDIR [--hold S]
 With --dried, OUTDIR is a series run with --press capillary (and any of --cool-strain,
 --heal, --yield cavity; its OUTDIR/settings) beside POURED_OUTDIR, the same particles
 poured, and the checks are, for every radius of OUTDIR:
+- the two folders hold alike deposits (particles, hold, t_c, model), one pressed at the
+  capillary pressure and one poured;
 - the plate held 12.9 gamma / r (gamma = 0.072 N/m) to 1 %, and the pressed deposit is
   thinner than the poured one and at rest (mean speed < 1e-7 m/s);
-- every test log shows the settings: the cooling strain and the necks it broke, the
-  healing time, and the contact law of the yield pressure (sinter/glass/cavity or
-  sinter/glass) for the layer and the tip.
+- the plate no longer pushed when it was taken away, and the deposit log has no WARNING;
+- every test log shows the settings: the cooling strain and the bonded necks before and
+  after it (no more after), the healing time, and the contact law of the yield pressure
+  (sinter/glass/cavity or sinter/glass) for the layer and the tip.
 """
 import argparse
 import csv
@@ -57,27 +59,42 @@ def logged(pattern, path):
     return m.groups() if m else None
 
 
+def stamp(folder):
+    return dict(re.findall(r"(\w+) (\S+)", open(os.path.join(folder, "settings")).read()))
+
+
 def check_dried(out, poured):
-    settings = dict(re.findall(r"(\w+) (\S+)", open(os.path.join(out, "settings")).read()))
-    check(settings["press"] == "capillary", f"{out} was pressed at the capillary pressure")
-    for d in sorted(glob.glob(os.path.join(out, "r*"))):
+    settings, base = stamp(out), stamp(poured)
+    check(settings["press"] == "capillary" and base["press"] == "0",
+          f"{out} was pressed at the capillary pressure, {poured} poured")
+    same = ("model", "limit", "natoms", "hold", "tc")
+    check(all(settings[k] == base[k] for k in same), f"the deposits are alike ({', '.join(same)})")
+    folders = sorted(glob.glob(os.path.join(out, "r*")))
+    logs = sorted(glob.glob(os.path.join(out, "r*", "log.T*_site*")))
+    check(len(folders) > 0 and len(logs) > 0, f"{len(folders)} radii and {len(logs)} tests in {out}")
+    for d in folders:
         r = float(os.path.basename(d)[1:])
         target = 12.9 * 0.072 / (r * 1e-6)
         dep = os.path.join(d, "log.deposit")
         p = logged(r"^pressed: plate at (\S+) Pa \(target (\S+) Pa\)", dep)
+        off = logged(r"^plate taken away at (\S+) Pa after", dep)
         v = logged(r"^pressed deposit at rest: .* mean speed (\S+) m/s", dep)
         t1 = logged(r"^deposited: .*mean delta_p/r_p (\S+), thickness (\S+) m", dep)
-        t0 = logged(r"^deposited: .*thickness (\S+) m", os.path.join(poured, os.path.basename(d), "log.deposit"))
-        if not (p and v and t1 and t0):
-            check(False, f"r = {r:g} um: the 'pressed:', 'at rest' and 'deposited:' lines in {dep} and the poured log")
+        plog = os.path.join(poured, os.path.basename(d), "log.deposit")
+        t0 = logged(r"^deposited: .*thickness (\S+) m", plog) if os.path.exists(plog) else None
+        if not (p and off and v and t1 and t0):
+            check(False, f"r = {r:g} um: the 'pressed:', 'plate taken away', 'at rest' and 'deposited:' lines "
+                  f"in {dep} and {plog}")
             continue
         check(abs(float(p[1]) / target - 1) < 5e-4 and abs(float(p[0]) / target - 1) < 0.01,
               f"r = {r:g} um: the plate held {float(p[0]):.4g} Pa, 12.9 gamma / r = {target:.4g} Pa")
+        check(float(off[0]) <= 1e-4 * target and not logged(r"^(WARNING: in.deposit.*)", dep),
+              f"r = {r:g} um: the plate no longer pushed when taken away ({off[0]} Pa), no WARNING")
         check(float(t1[1]) < float(t0[0]) and float(v[0]) < 1e-7,
               f"r = {r:g} um: the pressed deposit is thinner ({t0[0]} -> {t1[1]} m) and at rest ({v[0]} m/s)")
         print(f"note: r = {r:g} um: the pressed deposit's mean delta_p/r_p is {t1[0]}")
-        for log in sorted(glob.glob(os.path.join(d, "log.T*_site*"))):
-            check_test_log(log, settings)
+    for log in logs:
+        check_test_log(log, settings)
 
 
 def check_test_log(log, settings):

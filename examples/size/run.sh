@@ -91,12 +91,11 @@ if [ $job = 1 ]; then
   case $what in
     deposit)
       params=$out/params/ps_90C_r${r}um.lmp
-      # the plate's speed scales with r, as its travel does (5 um/s at r = 1.5 um)
+      # (the plate at in.deposit's speed at every r: a slower one at small r would lag)
       P=$press; [ "$press" = capillary ] && P=$("$python" -c "print('%.4g' % (12.9 * 0.072 / ($r * 1e-6)))")
       "$lmp" -in "$top/examples/layer/in.deposit" -log log.deposit -screen none \
         -var potentials "$top/potentials" -var params "$params" -var natoms "$natoms" \
-        -var L "$L" -var dt "$dt" -var restart deposit.restart \
-        -var press "$P" -var press_speed "$("$python" -c "print(5e-6 * $r / 1.5)")"
+        -var L "$L" -var dt "$dt" -var restart deposit.restart -var press "$P"
       how=""; [ "$P" = 0 ] || how=", pressed at $P Pa"
       echo "[size] r = $r um: deposited $natoms particles$how, box $L m ($(( $(date +%s) - t0 )) s)" ;;
     heat)
@@ -141,10 +140,12 @@ case $model/$limit in
   sinter/volume) echo "ERROR: run.sh: --limit volume needs radii that grow (--model growth)" >&2; exit 2 ;;
   *) echo "ERROR: run.sh: --model sinter or growth, --limit phi or volume (got $model, $limit)" >&2; exit 2 ;;
 esac
-number_at_least() { "$python" -c "import sys; sys.exit(0 if $3 <= float('$2') < $4 else 1)" 2>/dev/null ||
-  { echo "ERROR: run.sh: $1 must be a number in [$3, $4), not '$2'" >&2; exit 2; }; }
-[ "$press" = capillary ] || number_at_least --press "$press" 0 1e12
-number_at_least --cool-strain "$cool" 0 0.05
+# a number in [lo, hi), printed in one form (the stamp compares words): in_range NAME VALUE LO HI
+in_range() { "$python" -c "import sys; v = float('$2'); sys.exit(0 if $3 <= v < $4 else 1)" 2>/dev/null ||
+  { echo "ERROR: run.sh: $1 must be ${5:-a number} in [$3, $4), not '$2'" >&2; exit 2; }
+  "$python" -c "print('%g' % float('$2'))"; }
+[ "$press" = capillary ] || press=$(in_range --press "$press" 0 1e12 "'capillary' or a number")
+cool=$(in_range --cool-strain "$cool" 0 0.05)
 case $yield in fixed | cavity) ;; *) echo "ERROR: run.sh: --yield is fixed or cavity, not '$yield'" >&2; exit 2 ;; esac
 mkdir -p "$out/params"
 out=$(cd "$out" && pwd)

@@ -10,6 +10,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 lmp=$1 out=$2
 rm -rf "$out"
 mkdir -p "$out"
+out=$(cd "$out" && pwd)
 short=(--lmp "$lmp" --out "$out/series" --radii "0.25 1.5" --temps "100 110" --natoms 300
   --sites 1 --hold 20 --jobs 2)
 bash "$here/run.sh" "${short[@]}" | tee "$out/first.txt"
@@ -26,7 +27,7 @@ echo "ok: the second call reused every state"
 # own yield pressure: r = 1.5 um at 100 C beside the poured one above
 dried=(--lmp "$lmp" --out "$out/dried" --radii 1.5 --temps 100 --natoms 300 --sites 1 --hold 20
   --jobs 2 --press capillary --cool-strain 4.5e-3 --heal --yield cavity)
-bash "$here/run.sh" "${dried[@]}" > "$out/dried.txt"
+bash "$here/run.sh" "${dried[@]}" > "$out/dried.txt" || { cat "$out/dried.txt"; exit 1; }
 /usr/bin/python3 "$here/check_size.py" "$out/dried" --dried "$out/series"
 
 # bad settings
@@ -47,8 +48,8 @@ done <<CASES
 --radii -1|radius -1um: must be > 0
 --split no|ERROR: run.sh: --split no needs --heat-only
 --split maybe --heat-only|ERROR: run.sh: --split must be yes or no, not maybe
---press -1|ERROR: run.sh: --press must be a number in [0, 1e12), not '-1'
---press dry|ERROR: run.sh: --press must be a number in [0, 1e12), not 'dry'
+--press -1|ERROR: run.sh: --press must be 'capillary' or a number in [0, 1e12), not '-1'
+--press dry|ERROR: run.sh: --press must be 'capillary' or a number in [0, 1e12), not 'dry'
 --cool-strain 0.05|ERROR: run.sh: --cool-strain must be a number in [0, 0.05), not '0.05'
 --yield soft|ERROR: run.sh: --yield is fixed or cavity, not 'soft'
 CASES
