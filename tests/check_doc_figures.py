@@ -1295,6 +1295,85 @@ def exponent(col):
     return math.log(sp(105, 2, col) / sp(105, 0.25, col)) / math.log(8.0)
 
 
+# below T_g, films as the experiment's (run.sh --press capillary --cool-strain 4.5e-3 --heal
+# --yield cavity) and the press alone
+DRIED = SREF + "dried/"
+DRIED_P = DRIED + "press_alone/"
+DTEMPS = (90, 95, 100)
+
+
+def dried_cells(r, rel):
+    figs = []
+    for T in DTEMPS:
+        n = sz(r, T, "sites_carried", rel + "size.csv")
+        if n == 0:
+            continue
+        figs.append(lambda T=T: sz(r, T, "E_red_MPa", rel + "size.csv"))
+        if n > 1:
+            figs.append(lambda T=T: sz(r, T, "E_red_sd_MPa", rel + "size.csv"))
+        figs.append(lambda T=T: sz(r, T, "sites_carried", rel + "size.csv"))
+    return figs
+
+
+def carried(rel, temps=DTEMPS):
+    return sum(sz(r, T, "sites_carried", rel) for r in RADII for T in temps)
+
+
+def heating_start(r, rel):
+    return value(rel + f"r{r:g}/T90.csv", "x_over_rp", t_s=0)
+
+
+def logged(rel, pattern, group=1):
+    with open(path(rel)) as f:
+        return float(re.search(pattern, f.read(), re.M).group(group))
+
+
+HEAL = r"^healing: tau_rep (\S+) s, largest healed fraction of a bond (\S+)"
+COOL = r"^cooling on the substrate: strain \S+, bonded necks (\d+) before, (\d+) after"
+rows(S, *[((f"| {r:g} µm |", "| r | 90 °C | 95 °C | 100 °C | 90 °C, pressed only"),
+           *dried_cells(r, DRIED), *dried_cells(r, DRIED_P)) for r in RADII])
+claims(
+    S,
+    ("[[43]] of the 45 sites did ([[42]] pressed only), against [[19]] of\n  45 in the poured series above",
+     lambda: carried(DRIED + "size.csv"), lambda: carried(DRIED_P + "size.csv"), lambda: carried(SIZE)),
+    ("At 90 °C E_red is [[104]] MPa at 0.25 µm, [[71]]–[[72]] MPa\n  at 0.5–0.75 µm and [[59]]–[[64]] MPa at 1.5–2 µm; "
+     "at 100 °C [[339]], [[154]], [[68]], [[60]] and [[60]] MPa",
+     lambda: sz(0.25, 90, "E_red_MPa", DRIED + "size.csv"),
+     lambda: min(sz(r, 90, "E_red_MPa", DRIED + "size.csv") for r in (0.5, 0.75)),
+     lambda: max(sz(r, 90, "E_red_MPa", DRIED + "size.csv") for r in (0.5, 0.75)),
+     lambda: min(sz(r, 90, "E_red_MPa", DRIED + "size.csv") for r in (1.5, 2)),
+     lambda: max(sz(r, 90, "E_red_MPa", DRIED + "size.csv") for r in (1.5, 2)),
+     *[(lambda r=r: sz(r, 100, "E_red_MPa", DRIED + "size.csv")) for r in RADII]),
+    ("12.9 γ/r with γ = 0.072 N/m ([[3.7]] MPa at 0.25 µm, [[0.46]] MPa at 2 µm;",
+     lambda: logged(DRIED + "r0.25/log.deposit", r"^pressed: plate at \S+ Pa \(target (\S+) Pa\)") / 1e6,
+     lambda: logged(DRIED + "r2/log.deposit", r"^pressed: plate at \S+ Pa \(target (\S+) Pa\)") / 1e6),
+    ("at r ≤ 0.75 µm by a factor [[1.4]]–[[3.5]]",
+     lambda: min(sz(r, T, "E_red_MPa", DRIED_P + "size.csv") / sz(r, T, "E_red_MPa", DRIED + "size.csv")
+                 for r in (0.25, 0.5, 0.75) for T in DTEMPS),
+     lambda: max(sz(r, T, "E_red_MPa", DRIED_P + "size.csv") / sz(r, T, "E_red_MPa", DRIED + "size.csv")
+                 for r in (0.25, 0.5, 0.75) for T in DTEMPS)),
+    ("x/r_p is [[0.164]] at 0.25 µm against [[0.073]] poured, [[0.040]] against [[0.037]] at 2 µm",
+     lambda: heating_start(0.25, DRIED), lambda: heating_start(0.25, SREF),
+     lambda: heating_start(2, DRIED), lambda: heating_start(2, SREF)),
+    ("with δ_p/r_p = [[0.032]] and [[5.3e-4]] in the pressed deposits' logs",
+     lambda: logged(DRIED + "r0.25/log.deposit", r"^deposited: .*mean delta_p/r_p (\S+),"),
+     lambda: logged(DRIED + "r2/log.deposit", r"^deposited: .*mean delta_p/r_p (\S+),")),
+    ("τ_rep is\n  [[6.4e7]] s at 90 °C and [[2.4e4]] s at 100 °C in these sets, and the strongest bond has\n  "
+     "h = [[0.032]] and [[0.229]]", lambda: logged(DRIED + "r0.25/log.T90_site1", HEAL),
+     lambda: logged(DRIED + "r0.25/log.T100_site1", HEAL), lambda: logged(DRIED + "r0.25/log.T90_site1", HEAL, 2),
+     lambda: logged(DRIED + "r0.25/log.T100_site1", HEAL, 2)),
+    ("[[2418]] → [[659]] at 0.25 µm and\n  [[2847]] → [[17]] at 2 µm, 90 °C",
+     lambda: logged(DRIED + "r0.25/log.T90_site1", COOL), lambda: logged(DRIED + "r0.25/log.T90_site1", COOL, 2),
+     lambda: logged(DRIED + "r2/log.T90_site1", COOL), lambda: logged(DRIED + "r2/log.T90_site1", COOL, 2)),
+    ("E_red is [[56]]–[[64]] MPa with all four and [[51]]–[[64]] MPa pressed only\n  ([[111]] MPa at the one site",
+     lambda: min(sz(r, T, "E_red_MPa", DRIED + "size.csv") for r in (1.5, 2) for T in DTEMPS),
+     lambda: max(sz(r, T, "E_red_MPa", DRIED + "size.csv") for r in (1.5, 2) for T in DTEMPS),
+     lambda: min(sz(r, T, "E_red_MPa", DRIED_P + "size.csv") for r in (1.5, 2) for T in DTEMPS if (r, T) != (1.5, 100)),
+     lambda: max(sz(r, T, "E_red_MPa", DRIED_P + "size.csv") for r in (1.5, 2) for T in DTEMPS if (r, T) != (1.5, 100)),
+     lambda: sz(1.5, 100, "E_red_MPa", DRIED_P + "size.csv")),
+)
+
+
 CONV = SREF + "convergence/"
 
 
@@ -2094,7 +2173,7 @@ def tip_range(folder, t):
 
 def sites_row(label, folder):
     st = lambda: ch_stat(folder)  # noqa: E731
-    return ((f"| {label} |", "### Each contact's yield pressure, a film dried"), lambda: st()[20.0]["n"],
+    return ((f"| {label} |", "### Each contact's yield pressure (`--yield cavity`)"), lambda: st()[20.0]["n"],
             lambda: tip_range(folder, 20)[0], lambda: tip_range(folder, 20)[1], lambda: tip_range(folder, 180)[0],
             lambda: tip_range(folder, 180)[1], lambda: st()[20.0]["E"], lambda: st()[20.0]["sE"],
             lambda: st()[180.0]["E"], lambda: st()[180.0]["sE"], lambda: st()[20.0]["rec"],
@@ -2102,61 +2181,82 @@ def sites_row(label, folder):
 
 
 rows(I, ((ch_row("the model (`reference/sites`)", SITES12, False, False)[0][0],
-          "### Each contact's yield pressure, a film dried"), *ch_row("x", SITES12, False, False)[1:]),
+          "### Each contact's yield pressure (`--yield cavity`)"), *ch_row("x", SITES12, False, False)[1:]),
      sites_row("each contact's yield pressure", CAV))
-PRS = IREF + "press_sites/"
-PRS6 = PRS + "press_alone/"
+# a film dried from a dispersion, with the other three (run.sh --press 6.2e5 --cool-strain
+# 4.5e-3 --heal --yield cavity), and the dried film alone on 6 of the sites
+FILM = IREF + "film_sites/"
+FILM6 = FILM + "press_alone/"
+FILM_SECTION = "### A film dried from a dispersion, and the four together"
 
 
-def ch_row6(label, folder):
-    """a row of the 6-site subset: the model (ch_stat six) or a folder of those 6 sites"""
-    st = (lambda: ch_stat(SITES12, True)) if folder is None else (lambda: ch_stat(folder))  # noqa: E731
-    tips = [] if folder is None else [lambda: tip_range(folder, 20)[0], lambda: tip_range(folder, 20)[1],
-                                      lambda: tip_range(folder, 180)[0], lambda: tip_range(folder, 180)[1]]
-    return ((f"| {label} |", "### Each contact's yield pressure, a film dried"), lambda: st()[20.0]["n"], *tips,
-            lambda: st()[20.0]["E"], lambda: st()[20.0]["sE"], lambda: st()[180.0]["E"], lambda: st()[180.0]["sE"],
-            lambda: st()[20.0]["rec"], lambda: st()[180.0]["rec"], lambda: st()["ratio"], lambda: st()["se"])
+def film_row(label, folder, tips=True, cooled=False, six=False):
+    st = lambda: ch_stat(folder, six)  # noqa: E731
+    figs = [lambda: st()[20.0]["n"]]
+    if tips:
+        figs += [lambda t=t, i=i: tip_range(folder, t)[i] for t in (20, 180) for i in (0, 1)]
+    if cooled:
+        figs += [lambda: st()[20.0]["broken"], lambda: st()[180.0]["broken"]]
+    figs += [lambda: st()[20.0]["E"], lambda: st()[20.0]["sE"], lambda: st()[180.0]["E"], lambda: st()[180.0]["sE"],
+             lambda: st()[20.0]["rec"], lambda: st()[180.0]["rec"], lambda: st()["ratio"], lambda: st()["se"]]
+    return ((f"| {label} |", FILM_SECTION), *figs)
 
 
 def surface(state, col, scale=1e6):
-    return value(PRS + "surface.csv", col, state=state) * scale
+    return value(FILM + "surface.csv", col, state=state) * scale
 
 
 def deposit_thickness(log):
-    with open(path(PRS + log)) as f:
+    with open(path(FILM + log)) as f:
         return float(re.search(r"^deposited: .* thickness (\S+) m", f.read(), re.M).group(1)) * 1e6
 
 
-rows(I, sites_row("a film dried from a dispersion, with each contact's yield pressure", PRS),
-     ch_row6("the model, on 6 of the sites", None), ch_row6("a film dried from a dispersion, on the 6", PRS6),
+rows(I, film_row("the model (`reference/sites`)", SITES12, tips=False),
+     film_row("each contact's yield pressure (`reference/cavity_sites`)", CAV),
+     film_row("cooled and healed (`reference/cooling_healing/both`)", CH + "both/", tips=False, cooled=True),
+     film_row("all four: dried, cooled, healed, each contact's yield pressure", FILM, cooled=True),
      *[(f"| {st} |", lambda st=st: surface(st, "mean_height_m"), lambda st=st: surface(st, "sd_m"),
         lambda st=st: surface(st, "highest_above_mean_m"))
        for st in ("poured deposit", "pressed deposit", "poured 20 s", "pressed 20 s", "poured 180 s",
                   "pressed 180 s")])
+
+
+def deposit_coordination(log):
+    with open(path(FILM + log)) as f:
+        return float(re.search(r"^deposited: .* coordination (\S+),", f.read(), re.M).group(1))
+
+
+def zone(t):
+    return value(FILM + "sites_summary.csv", "zone_radius_max_m", t_s_s=t) * 1e6
+
+
 claims(
     I,
-    ("is thinner ([[14.81]] µm against [[15.22]] µm, the logs' \"deposited\" lines) with a smoother top: its sd "
-     "falls by [[11]] %, its highest point by [[0.6]] µm",
+    ("is thinner ([[14.93]] µm against [[15.22]] µm, the logs' \"deposited\"\n  lines) with a flatter top: its sd falls "
+     "by [[19]] % and its highest point above the mean\n  from [[3.68]] to [[1.79]] µm. It has fewer contacts "
+     "(coordination [[4.52]] against [[4.67]])",
      lambda: deposit_thickness("log.deposit_4900_4271_press6.2e5"), lambda: deposit_thickness("log.deposit_4900_4271"),
      lambda: 100 * (1 - surface("pressed deposit", "sd_m") / surface("poured deposit", "sd_m")),
-     lambda: surface("poured deposit", "highest_above_mean_m") - surface("pressed deposit", "highest_above_mean_m")),
-    ("[[4]]–[[9]] on the tip at 180 s against [[2]]–[[7]], [[11]]–[[19]] at 20 s against [[9]]–[[24]]",
-     lambda: tip_range(PRS, 180)[0], lambda: tip_range(PRS, 180)[1], lambda: tip_range(CAV, 180)[0],
-     lambda: tip_range(CAV, 180)[1], lambda: tip_range(PRS, 20)[0], lambda: tip_range(PRS, 20)[1],
-     lambda: tip_range(CAV, 20)[0], lambda: tip_range(CAV, 20)[1]),
-    ("[[378]] ± [[106]] MPa against [[306]] ± [[135]] with each contact's yield pressure, and [[382]] ± [[64]] "
-     "against [[316]] ± [[103]] with p_y = 140 MPa on 6 sites; the 20 s film recovers more ([[0.32]] against "
-     "[[0.26]]–[[0.27]]). The ratio goes to [[1.65]] ± [[0.14]] ([[1.60]] ± [[0.17]] on the 6), from [[1.42]] ± "
-     "[[0.18]] ([[1.41]] ± [[0.12]])",
-     lambda: ch_stat(PRS)[180.0]["E"], lambda: ch_stat(PRS)[180.0]["sE"], lambda: ch_stat(CAV)[180.0]["E"],
-     lambda: ch_stat(CAV)[180.0]["sE"], lambda: ch_stat(PRS6)[180.0]["E"], lambda: ch_stat(PRS6)[180.0]["sE"],
-     lambda: ch_stat(SITES12, True)[180.0]["E"], lambda: ch_stat(SITES12, True)[180.0]["sE"],
-     lambda: ch_stat(PRS)[20.0]["rec"], lambda: ch_stat(CAV)[20.0]["rec"], lambda: ch_stat(SITES12, True)[20.0]["rec"],
-     lambda: ch_stat(PRS)["ratio"], lambda: ch_stat(PRS)["se"], lambda: ch_stat(PRS6)["ratio"],
-     lambda: ch_stat(PRS6)["se"], lambda: ch_stat(CAV)["ratio"], lambda: ch_stat(CAV)["se"],
-     lambda: ch_stat(SITES12, True)["ratio"], lambda: ch_stat(SITES12, True)["se"]),
-    ("**Target ≥ 4: not met** with both, [[1.65]] ± [[0.14]].", lambda: ch_stat(PRS)["ratio"],
-     lambda: ch_stat(PRS)["se"]),
+     lambda: surface("poured deposit", "highest_above_mean_m"), lambda: surface("pressed deposit", "highest_above_mean_m"),
+     lambda: deposit_coordination("log.deposit_4900_4271_press6.2e5"),
+     lambda: deposit_coordination("log.deposit_4900_4271")),
+    ("(at 180 s, sd [[1.47]] against [[1.70]] µm)", lambda: surface("pressed 180 s", "sd_m"),
+     lambda: surface("poured 180 s", "sd_m")),
+    ("[[20]]–[[32]] on the tip at 20 s and [[5]]–[[12]] at 180 s, against\n  [[9]]–[[24]] and [[2]]–[[7]] on the poured "
+     "layer", lambda: tip_range(FILM, 20)[0], lambda: tip_range(FILM, 20)[1], lambda: tip_range(FILM, 180)[0],
+     lambda: tip_range(FILM, 180)[1], lambda: tip_range(CAV, 20)[0], lambda: tip_range(CAV, 20)[1],
+     lambda: tip_range(CAV, 180)[0], lambda: tip_range(CAV, 180)[1]),
+    ("[[315]] ± [[18]] MPa at 20 s and [[572]] ± [[210]] MPa at 180 s (the\n  model: [[211]] ± [[39]] and [[314]] ± "
+     "[[122]]), and the 180 s film recovers [[0.51]] of its depth. The ratio\n  is [[1.81]] ± [[0.19]]",
+     lambda: ch_stat(FILM)[20.0]["E"], lambda: ch_stat(FILM)[20.0]["sE"], lambda: ch_stat(FILM)[180.0]["E"],
+     lambda: ch_stat(FILM)[180.0]["sE"], lambda: ch_stat(SITES12)[20.0]["E"], lambda: ch_stat(SITES12)[20.0]["sE"],
+     lambda: ch_stat(SITES12)[180.0]["E"], lambda: ch_stat(SITES12)[180.0]["sE"], lambda: ch_stat(FILM)[180.0]["rec"],
+     lambda: ch_stat(FILM)["ratio"], lambda: ch_stat(FILM)["se"]),
+    ("not met** with all four,\n  [[1.81]] ± [[0.19]].", lambda: ch_stat(FILM)["ratio"], lambda: ch_stat(FILM)["se"]),
+    ("from x/r_p = [[0.146]] at [[21]] s to [[0.361]] at [[180]] s", lambda: value(FILM + "layer_ts.csv", "x_over_rp", t_s=21),
+     lambda: 21, lambda: value(FILM + "layer_ts.csv", "x_over_rp", t_s=180), lambda: 180),
+    ("The sites are [[22.5]] µm apart, less than twice the largest zone radius at 20 s\n  ([[24.4]] µm)",
+     lambda: comment(FILM + "sites_summary.csv", r"the sites are (\S+) m apart at least") * 1e6, lambda: zone(20)),
 )
 claims(
     I,
@@ -2201,13 +2301,27 @@ claims(
 )
 
 
-def s12_run():
-    """(tests run, minutes) of the reference call: its progress lines and its time"""
-    with open(path(SITES12 + "run.txt")) as f:
+def run_minutes(rel):
+    """(tests at sites that finished, minutes) of a reference call's output"""
+    with open(path(rel)) as f:
         text = f.read()
-    n = len(re.findall(r"site \d+ \(.*wall time", text))
     m = re.search(r"real\s+(\d+)m([\d.]+)s", text)
-    return n, int(m.group(1)) + float(m.group(2)) / 60
+    return len(re.findall(r"site \d+ \(.*wall time", text)), int(m.group(1)) + float(m.group(2)) / 60
+
+
+def s12_run():
+    return run_minutes(SITES12 + "run.txt")
+
+
+claims(
+    "README.md",
+    ("--heal --yield cavity` | [[82]] min in one command (the pressed layer deposited and sintered, then [[24]] tests",
+     lambda: run_minutes(FILM + "run.txt")[1], lambda: run_minutes(FILM + "run.txt")[0]),
+    ("--heal --yield cavity` | [[53]] min in one command ([[15]] heating cases, [[45]] indentations)",
+     lambda: run_minutes(DRIED + "run.txt")[1],
+     lambda: len(re.findall("heated, held", open(path(DRIED + "run.txt")).read())),
+     lambda: len(re.findall(r"indented \(", open(path(DRIED + "run.txt")).read()))),
+)
 
 
 def main():
