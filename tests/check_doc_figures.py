@@ -2215,6 +2215,8 @@ rows(I, film_row("the model (`reference/sites`)", SITES12, tips=False),
      film_row("each contact's yield pressure (`reference/cavity_sites`)", CAV),
      film_row("cooled and healed (`reference/cooling_healing/both`)", CH + "both/", tips=False, cooled=True),
      film_row("all four: dried, cooled, healed, each contact's yield pressure", FILM, cooled=True),
+     film_row("the model, on 6 of the sites", SITES12, tips=False, six=True),
+     film_row("dried alone, on the 6", FILM6),
      *[(f"| {st} |", lambda st=st: surface(st, "mean_height_m"), lambda st=st: surface(st, "sd_m"),
         lambda st=st: surface(st, "highest_above_mean_m"))
        for st in ("poured deposit", "pressed deposit", "poured 20 s", "pressed 20 s", "poured 180 s",
@@ -2252,6 +2254,17 @@ claims(
      lambda: ch_stat(FILM)[180.0]["sE"], lambda: ch_stat(SITES12)[20.0]["E"], lambda: ch_stat(SITES12)[20.0]["sE"],
      lambda: ch_stat(SITES12)[180.0]["E"], lambda: ch_stat(SITES12)[180.0]["sE"], lambda: ch_stat(FILM)[180.0]["rec"],
      lambda: ch_stat(FILM)["ratio"], lambda: ch_stat(FILM)["se"]),
+    ("on 6 of the sites E_red is [[292]] ± [[20]] MPa at\n  20 s and [[532]] ± [[236]] MPa at 180 s (the model on the "
+     "same 6: [[225]] ± [[35]] and [[316]] ± [[103]]), with\n  [[13]]–[[19]] and [[5]]–[[10]] particles on the tip, and its "
+     "20 s film recovers [[0.43]] of its depth ([[0.27]]).\n  The cooling and the healing take the 20 s recovery back "
+     "down ([[0.26]] with all four), as\n  they do on the poured layer ([[0.15]] against [[0.26]]).",
+     lambda: ch_stat(FILM6)[20.0]["E"], lambda: ch_stat(FILM6)[20.0]["sE"], lambda: ch_stat(FILM6)[180.0]["E"],
+     lambda: ch_stat(FILM6)[180.0]["sE"], lambda: ch_stat(SITES12, True)[20.0]["E"],
+     lambda: ch_stat(SITES12, True)[20.0]["sE"], lambda: ch_stat(SITES12, True)[180.0]["E"],
+     lambda: ch_stat(SITES12, True)[180.0]["sE"], lambda: tip_range(FILM6, 20)[0], lambda: tip_range(FILM6, 20)[1],
+     lambda: tip_range(FILM6, 180)[0], lambda: tip_range(FILM6, 180)[1], lambda: ch_stat(FILM6)[20.0]["rec"],
+     lambda: ch_stat(SITES12, True)[20.0]["rec"], lambda: ch_stat(FILM)[20.0]["rec"],
+     lambda: ch_stat(CH + "both/")[20.0]["rec"], lambda: ch_stat(SITES12)[20.0]["rec"]),
     ("not met** with all four,\n  [[1.81]] ± [[0.19]].", lambda: ch_stat(FILM)["ratio"], lambda: ch_stat(FILM)["se"]),
     ("from x/r_p = [[0.146]] at [[21]] s to [[0.361]] at [[180]] s", lambda: value(FILM + "layer_ts.csv", "x_over_rp", t_s=21),
      lambda: 21, lambda: value(FILM + "layer_ts.csv", "x_over_rp", t_s=180), lambda: 180),
