@@ -2236,12 +2236,13 @@ claims(
     I,
     ("is thinner ([[14.93]] µm against [[15.22]] µm, the logs' \"deposited\"\n  lines) with a flatter top: its sd falls "
      "by [[19]] % and its highest point above the mean\n  from [[3.68]] to [[1.79]] µm. It has fewer contacts "
-     "(coordination [[4.52]] against [[4.67]])",
+     "(coordination [[4.52]] against [[4.67]]): under\n  the plate it had [[5.42]]",
      lambda: deposit_thickness("log.deposit_4900_4271_press6.2e5"), lambda: deposit_thickness("log.deposit_4900_4271"),
      lambda: 100 * (1 - surface("pressed deposit", "sd_m") / surface("poured deposit", "sd_m")),
      lambda: surface("poured deposit", "highest_above_mean_m"), lambda: surface("pressed deposit", "highest_above_mean_m"),
      lambda: deposit_coordination("log.deposit_4900_4271_press6.2e5"),
-     lambda: deposit_coordination("log.deposit_4900_4271")),
+     lambda: deposit_coordination("log.deposit_4900_4271"),
+     lambda: logged(FILM + "log.deposit_4900_4271_press6.2e5", r"^pressed: .* coordination (\S+),")),
     ("(at 180 s, sd [[1.47]] against [[1.70]] µm)", lambda: surface("pressed 180 s", "sd_m"),
      lambda: surface("poured 180 s", "sd_m")),
     ("[[20]]–[[32]] on the tip at 20 s and [[5]]–[[12]] at 180 s, against\n  [[9]]–[[24]] and [[2]]–[[7]] on the poured "
