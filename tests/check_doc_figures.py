@@ -2207,8 +2207,7 @@ def surface(state, col, scale=1e6):
 
 
 def deposit_thickness(log):
-    with open(path(FILM + log)) as f:
-        return float(re.search(r"^deposited: .* thickness (\S+) m", f.read(), re.M).group(1)) * 1e6
+    return logged(FILM + log, r"^deposited: .* thickness (\S+) m") * 1e6
 
 
 rows(I, film_row("the model (`reference/sites`)", SITES12, tips=False),
@@ -2224,8 +2223,7 @@ rows(I, film_row("the model (`reference/sites`)", SITES12, tips=False),
 
 
 def deposit_coordination(log):
-    with open(path(FILM + log)) as f:
-        return float(re.search(r"^deposited: .* coordination (\S+),", f.read(), re.M).group(1))
+    return logged(FILM + log, r"^deposited: .* coordination (\S+),")
 
 
 def zone(t):
@@ -2327,14 +2325,19 @@ def s12_run():
     return run_minutes(SITES12 + "run.txt")
 
 
+def count(rel, pattern):
+    """lines of a reference call's output that match"""
+    with open(path(rel)) as f:
+        return len(re.findall(pattern, f.read()))
+
+
 claims(
     "README.md",
     ("--heal --yield cavity` | [[82]] min in one command (the pressed layer deposited and sintered, then [[24]] tests",
      lambda: run_minutes(FILM + "run.txt")[1], lambda: run_minutes(FILM + "run.txt")[0]),
     ("--heal --yield cavity` | [[53]] min in one command ([[15]] heating cases, [[45]] indentations)",
-     lambda: run_minutes(DRIED + "run.txt")[1],
-     lambda: len(re.findall("heated, held", open(path(DRIED + "run.txt")).read())),
-     lambda: len(re.findall(r"indented \(", open(path(DRIED + "run.txt")).read()))),
+     lambda: run_minutes(DRIED + "run.txt")[1], lambda: count(DRIED + "run.txt", "heated, held"),
+     lambda: count(DRIED + "run.txt", r"indented \(")),
 )
 
 

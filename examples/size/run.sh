@@ -141,9 +141,8 @@ case $model/$limit in
   *) echo "ERROR: run.sh: --model sinter or growth, --limit phi or volume (got $model, $limit)" >&2; exit 2 ;;
 esac
 # a number in [lo, hi), printed in one form (the stamp compares words): in_range NAME VALUE LO HI
-in_range() { "$python" -c "import sys; v = float('$2'); sys.exit(0 if $3 <= v < $4 else 1)" 2>/dev/null ||
-  { echo "ERROR: run.sh: $1 must be ${5:-a number} in [$3, $4), not '$2'" >&2; exit 2; }
-  "$python" -c "print('%g' % float('$2'))"; }
+in_range() { "$python" -c "import sys; v = float('$2'); print('%g' % v) if $3 <= v < $4 else sys.exit(1)" 2>/dev/null ||
+  { echo "ERROR: run.sh: $1 must be ${5:-a number} in [$3, $4), not '$2'" >&2; exit 2; }; }
 [ "$press" = capillary ] || press=$(in_range --press "$press" 0 1e12 "'capillary' or a number")
 cool=$(in_range --cool-strain "$cool" 0 0.05)
 case $yield in fixed | cavity) ;; *) echo "ERROR: run.sh: --yield is fixed or cavity, not '$yield'" >&2; exit 2 ;; esac
@@ -151,8 +150,9 @@ mkdir -p "$out/params"
 out=$(cd "$out" && pwd)
 # outputs are reused by name: a folder made with other settings is not mixed with these
 # (a folder without the file holds the defaults)
-stamp="press $press model $model limit $limit natoms $natoms hold $hold tc $tc | cool $cool heal $heal yield $yield"
-old="press 0 model $model limit $limit natoms $natoms hold $hold tc $tc | cool 0 heal no yield fixed"
+stamp_of() { echo "press $1 model $model limit $limit natoms $natoms hold $hold tc $tc | cool $2 heal $3 yield $4"; }
+stamp=$(stamp_of "$press" "$cool" "$heal" "$yield")
+old=$(stamp_of 0 0 no fixed)
 [ -f "$out/settings" ] && old=$(cat "$out/settings")
 if [ "$old" != "$stamp" ] && [ -n "$(ls "$out"/r*/*.restart 2> /dev/null)" ]; then
   echo "ERROR: run.sh: $out holds cases made with other settings ($old): use another --out" >&2
