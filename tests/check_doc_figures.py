@@ -1964,6 +1964,111 @@ rows(
 )
 
 
+
+# Figure 4 on films as the experiment's (figure4.sh --press capillary --cool-strain 4.5e-3
+# --heal --yield cavity), the dried films alone (press_alone/) and a 105 C film (T105/)
+F4F = IREF + "figure4_film/"
+F4FT = F4F + "figure4.csv"
+F4F_PRESS = F4F + "press_alone/figure4.csv"
+F4F_105 = F4F + "T105/figure4.csv"
+F4F_HEAL = F4F + "heal_alone/figure4.csv"
+
+
+def f4f(key, col, rel=F4FT):
+    return value(rel, col, film=F4_FILMS[key][0] if key in F4_FILMS else key)
+
+
+def f4f_neck(key, rel=None):
+    rel = rel or F4F + F4_FILMS[key][1]
+    return num(table(rel)[0 if key == "a" else -1]["x_over_rp"])
+
+
+def f4f_broken(key):
+    return 100 * (1 - f4f(key, "bonded_after") / f4f(key, "bonded_before"))
+
+
+def f4f_healed(log):
+    with open(path(F4F + "healing.txt")) as f:
+        for line in f:
+            if line.startswith(f"log.{log}:"):
+                return float(line.split()[-1])
+    raise LookupError(f"{F4F}healing.txt: no line for log.{log}")
+
+
+def f4f_tau_rep(log):
+    with open(path(F4F + "healing.txt")) as f:
+        for line in f:
+            if line.startswith(f"log.{log}:"):
+                return float(re.search(r"tau_rep (\S+) s", line).group(1))
+    raise LookupError(f"{F4F}healing.txt: no line for log.{log}")
+
+
+def f4f_stage(pattern, which=0):
+    with open(path(F4F + "run.txt")) as f:
+        return float(re.findall(pattern, f.read())[which])
+
+
+def f4f_minutes():
+    """the stages of the two calls: the deposit, the 100/110 C films, the 90 C film, the
+    indentations"""
+    return (f4f_stage(r"deposited .* \((\d+) s\)") / 60, f4f_stage(r"heated in (\d+) s", 0) / 60,
+            f4f_stage(r"heated in (\d+) s", 1) / 60, f4f_stage(r"\[figure4\] done in (\d+) s") / 60)
+
+
+rows(
+    I,
+    *[(f"| ({k}) {label}, the four |", lambda k=k: f4f_neck(k), lambda k=k: f4f(k, "bonded_before"),
+       lambda k=k: f4f_broken(k), lambda k=k: f4f(k, "h_max") * 1e6, lambda k=k: f4f(k, "P_peak") * 1e3,
+       lambda k=k: f4f(k, "h_r") * 1e6, lambda k=k: f4f(k, "recovered"), lambda k=k: f4f(k, "crater") * 1e6)
+      for k, label in (("a", "unsintered"), ("b", "90 °C"), ("c", "100 °C"), ("d", "110 °C"))],
+    (("| the model (the first table) |", "One cause at a time on (d), each on the films it needs"),
+     lambda: f4("110 C", "h_max") * 1e6, lambda: f4("110 C", "h_r") * 1e6, lambda: f4("110 C", "recovered"),
+     lambda: f4("110 C", "E_red") / 1e6),
+    (("| cooled on the substrate | ", "One cause at a time on (d), each on the films it needs"), lambda: f4c("d", "h_max") * 1e6, lambda: f4c("d", "h_r") * 1e6,
+     lambda: f4c("d", "recovered"), lambda: f4c("d", "E_red") / 1e6),
+    (("| each contact's yield pressure | ", "One cause at a time on (d), each on the films it needs"), lambda: f4y("110 C", "h_max") * 1e6,
+     lambda: f4y("110 C", "h_r") * 1e6, lambda: f4y("110 C", "recovered"), lambda: f4y("110 C", "E_red") / 1e6),
+    (("| healed bonds (`--heal`, poured films made again) |", "One cause at a time on (d), each on the films it needs"),
+     lambda: f4f("d", "h_max", F4F_HEAL) * 1e6, lambda: f4f("d", "h_r", F4F_HEAL) * 1e6,
+     lambda: f4f("d", "recovered", F4F_HEAL), lambda: f4f("d", "E_red", F4F_HEAL) / 1e6),
+    (("| dried from a dispersion (`--press capillary`) |", "One cause at a time on (d), each on the films it needs"), lambda: f4f("d", "h_max", F4F_PRESS) * 1e6,
+     lambda: f4f("d", "h_r", F4F_PRESS) * 1e6, lambda: f4f("d", "recovered", F4F_PRESS),
+     lambda: f4f("d", "E_red", F4F_PRESS) / 1e6),
+    (("| **the four together** |", "One cause at a time on (d), each on the films it needs"), lambda: f4f("d", "h_max") * 1e6, lambda: f4f("d", "h_r") * 1e6,
+     lambda: f4f("d", "recovered"), lambda: f4f("d", "E_red") / 1e6),
+    (("| no pressure limit and no bond failure anywhere (poured) |", "One cause at a time on (d), each on the films it needs"), lambda: f4("110 C, elastic", "h_max", F4C) * 1e6,
+     lambda: f4("110 C, elastic", "h_r", F4C) * 1e6, lambda: f4("110 C, elastic", "recovered", F4C)),
+)
+claims(
+    I,
+    ("with τ_rep = [[6.4e7]] s at 90 °C and [[2.4e4]] s at\n100 °C, the largest healed fraction of a bond is "
+     "[[0.032]] and [[0.229]] ([[0.861]] at 110 °C, where\nτ_rep = [[125.5]] s)", lambda: f4f_tau_rep(90),
+     lambda: f4f_tau_rep(100), lambda: f4f_healed(90), lambda: f4f_healed(100), lambda: f4f_healed(110),
+     lambda: f4f_tau_rep(110)),
+    ("those films are loose piles ([[1784]]–[[2396]] particles drift up\nonce the tip has gone) and give way at "
+     "[[0.02]]–[[0.05]] mN", lambda: min(f4f(k, "risen_after") for k in "abc"),
+     lambda: max(f4f(k, "risen_after") for k in "abc"), lambda: min(f4f(k, "P_peak") for k in "abc") * 1e3,
+     lambda: max(f4f(k, "P_peak") for k in "abc") * 1e3),
+    ("(d) loses [[3.9]] % of its necks.", lambda: f4f_broken("d")),
+    ("The four together lift (d)'s recovery from\n  [[0.360]] to [[0.502]]", lambda: f4("110 C", "recovered"),
+     lambda: f4f("d", "recovered")),
+    ("the dried film ([[0.414]]) and each\n  contact's yield pressure ([[0.474]])",
+     lambda: f4f("d", "recovered", F4F_PRESS), lambda: f4y("110 C", "recovered")),
+    ("only without their\n  flattening and the necks' failure does the film come back ([[0.967]])",
+     lambda: f4("110 C, elastic", "recovered", F4C)),
+    ("has\n  x/r_p = [[0.119]] and still reaches [[5]] µm, with at most [[1.83]] mN; the 110 °C film\n"
+     "  (x/r_p = [[0.422]]) stops at the limit.",
+     lambda: f4f_neck("d", F4F + "T105/T105.csv"), lambda: f4f("105 C", "h_max", F4F_105) * 1e6,
+     lambda: f4f("105 C", "P_peak", F4F_105) * 1e3, lambda: f4f_neck("d")),
+    ("healing alone, the poured 100 °C film gives way\n  at [[0.094]] mN against [[0.57]] mN",
+     lambda: f4f("c", "P_peak", F4F_HEAL) * 1e3, lambda: f4("100 C", "P_peak") * 1e3),
+    ("necks of\n  more than [[0.12]] r_p, twice the model's [[0.057]]",
+     lambda: f4f_neck("d", F4F + "T105/T105.csv"), lambda: f4f_neck("c")),
+    ("The four together took [[40.6]] min in two calls", lambda: sum(f4f_minutes())),
+    ("the pressed deposit [[2.9]] min, the 100 and\n110 °C films [[21.8]] min two at a time, the 90 °C film "
+     "[[6.5]] min, the four indentations\n[[9.5]] min.", *[lambda i=i: f4f_minutes()[i] for i in range(4)]),
+)
+
 def f4_stage(name, pattern):
     with open(path(F4 + name)) as f:
         return float(re.search(pattern, f.read()).group(1))
