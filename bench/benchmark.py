@@ -26,6 +26,7 @@ the fastest run of each kind counts; the median of the ratios of runs of the
 same repetition is printed as well.
 
 usage: benchmark.py [--lmp build/lmp] [--out bench/out] [--quick] [--full] [--repeat 5] [--instructions]
+                    [--compare REF.csv]
 """
 import argparse
 import csv
@@ -102,7 +103,10 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=5,
                     help="interleaved repetitions of 1. and 2. (the fastest counts)")
     ap.add_argument("--instructions", action="store_true",
-                    help="also count the instructions of 1. with valgrind's callgrind (noise-free)")
+                    help="also count instructions with valgrind's callgrind (noise-free): those of 1., "
+                         "and those per simulated second of the layer example on 1 rank")
+    ap.add_argument("--compare", metavar="REF",
+                    help="print today's figures beside those of a reference bench.csv (and their ratio)")
     a = ap.parse_args(argv)
     lmp = os.path.abspath(a.lmp)
     out = os.path.abspath(a.out)
@@ -290,6 +294,27 @@ def main(argv=None):
     if a.full:
         r = sinter_run(2178, 2, SINTER_STEPS)
         record("solution", "measured loop time (2 ranks)", r["loop"], "s", f"{SINTER_STEPS} steps")
+        # the example as run.sh runs it: the free layer (box following the stress)
+        r = lammps(lmp, 2, in_sinter, "log.sinter_default_2",
+                   dict(potentials=pot, restart=base, name="bench_default"), out)
+        record("solution", "measured loop time, the example's default set-up (2 ranks)", r["loop"], "s",
+               f"{r['steps']} steps, free layer")
+
+    if a.instructions:
+        # the layer example's default (free) set-up, counted inside the run loop only
+        # (Verlet::run), per simulated second: 0.4 s of sintering on 1 rank
+        t_sim = 0.4
+        cg = os.path.join(out, "callgrind.layer")
+        cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
+               "--toggle-collect=LAMMPS_NS::Verlet::run(int)"] + \
+            lammps_cmd(lmp, 1, in_sinter, "log.callgrind_layer",
+                       dict(potentials=pot, restart=base, t_end=t_sim, name="bench_callgrind"))
+        subprocess.run(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+        tot = subprocess.run(["callgrind_annotate", cg], stdout=subprocess.PIPE, text=True).stdout
+        ir = int(re.search(r"([\d,]+) \(100.0%\)\s+PROGRAM TOTALS", tot).group(1).replace(",", ""))
+        steps = parse_log(os.path.join(out, "log.callgrind_layer"))["steps"]
+        record("solution", "instructions per simulated second, layer example, 1 rank", ir / t_sim, "1/s",
+               f"callgrind in Verlet::run, {steps} steps of the default set-up")
 
     bad = [r["quantity"] for r in rows if not (r["value"] > 0.0 and r["value"] < float("inf"))]
     if bad:
@@ -301,7 +326,26 @@ def main(argv=None):
         w.writeheader()
         w.writerows(rows)
     print(f"-> {path}")
+    if a.compare:
+        compare(rows, a.compare)
     return 0
+
+
+def compare(rows, ref_path):
+    """today's figures beside a reference CSV's, by quantity, with today / reference"""
+    with open(ref_path, newline="") as f:
+        ref = {r["quantity"]: float(r["value"])
+               for r in csv.DictReader(line for line in f if not line.startswith("#"))}
+    print(f"compared with {ref_path}:")
+    print(f"  {'quantity':<58} {'today':>11} {'reference':>11} {'ratio':>7}")
+    for r in rows:
+        if r["quantity"] in ref:
+            old = ref[r["quantity"]]
+            ratio = r["value"] / old if old else float("nan")
+            print(f"  {r['quantity']:<58} {r['value']:>11.4g} {old:>11.4g} {ratio:>7.3f}")
+    missing = [q for q in ref if q not in {r["quantity"] for r in rows}]
+    if missing:
+        print(f"  not measured today: {len(missing)} of the reference's figures")
 
 
 if __name__ == "__main__":

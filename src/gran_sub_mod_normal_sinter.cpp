@@ -78,6 +78,8 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   size_history = 3;
   nsvector = 3;
   dt_warned = 0.0;
+  dt_limit = -1.0;
+  meff_limit = 0.0;
   growth_checked = -1;
   volume_fraction = nullptr;
   volume_step = volume_run = -1;
@@ -91,7 +93,12 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   n_a = invn_a = phin_a = 1.0;
   inv_fa_tau_a = 0.0;
   pokluda = 0;
-  contact_force = &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 0>;
+  // the general loop until the coefficients are read (a variant with a force loop of its
+  // own, sinter/glass, may read its size without the sintering law's coefficients)
+  psi_case = PSI_GENERAL;
+  n = 0.0;
+  tau_s = NULL_COEFF;
+  contact_force = &GranSubModNormalSinter::contact_force_t<PSI_GENERAL, 0, false>;
 
   // delta_p, k and the healing time are scalars: kept as they are when the owner of a
   // pair flips
@@ -138,20 +145,36 @@ void GranSubModNormalSinter::coeffs_to_local()
     psi_case = PSI_HALF;
   else
     psi_case = PSI_GENERAL;
+  dt_limit = -1.0;    // the time-step check follows kcrit
+  select_contact_force();
+}
+
+/* ----------------------------------------------------------------------
+   the force loop of the coefficients read so far: called again by the
+   variants' readers (read_reference_size(), read_combined_law()) as their
+   laws are set
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::select_contact_force()
+{
   const int n_case = (n == 1.0 || n == 2.0 || n == 3.0) ? static_cast<int>(n) : 0;
+  const bool plain = tau_s > 0.0 && inv_rp_ref <= 0.0 && !temperature_dependent &&
+      inv_fa_tau_a <= 0.0 && !pokluda;
 
   using S = GranSubModNormalSinter;
   using Fn = double (S::*)();
-  static constexpr Fn table[4][4] = {
-      {&S::contact_force_t<PSI_ZERO, 0>, &S::contact_force_t<PSI_ZERO, 1>,
-       &S::contact_force_t<PSI_ZERO, 2>, &S::contact_force_t<PSI_ZERO, 3>},
-      {&S::contact_force_t<PSI_ONE, 0>, &S::contact_force_t<PSI_ONE, 1>,
-       &S::contact_force_t<PSI_ONE, 2>, &S::contact_force_t<PSI_ONE, 3>},
-      {&S::contact_force_t<PSI_HALF, 0>, &S::contact_force_t<PSI_HALF, 1>,
-       &S::contact_force_t<PSI_HALF, 2>, &S::contact_force_t<PSI_HALF, 3>},
-      {&S::contact_force_t<PSI_GENERAL, 0>, &S::contact_force_t<PSI_GENERAL, 1>,
-       &S::contact_force_t<PSI_GENERAL, 2>, &S::contact_force_t<PSI_GENERAL, 3>}};
-  contact_force = table[psi_case][n_case];
+#define SINTER_FORCES(PSI, PLAIN)                                                          \
+  {                                                                                        \
+    &S::contact_force_t<PSI, 0, PLAIN>, &S::contact_force_t<PSI, 1, PLAIN>,                \
+        &S::contact_force_t<PSI, 2, PLAIN>, &S::contact_force_t<PSI, 3, PLAIN>             \
+  }
+  static constexpr Fn table[2][4][4] = {
+      {SINTER_FORCES(PSI_ZERO, false), SINTER_FORCES(PSI_ONE, false),
+       SINTER_FORCES(PSI_HALF, false), SINTER_FORCES(PSI_GENERAL, false)},
+      {SINTER_FORCES(PSI_ZERO, true), SINTER_FORCES(PSI_ONE, true),
+       SINTER_FORCES(PSI_HALF, true), SINTER_FORCES(PSI_GENERAL, true)}};
+#undef SINTER_FORCES
+  contact_force = table[plain ? 1 : 0][psi_case][n_case];
 }
 
 /* ----------------------------------------------------------------------
@@ -164,6 +187,7 @@ void GranSubModNormalSinter::read_reference_size(int index)
   const double r_ref = coeffs[index];
   require(r_ref > 0.0, "r_ref", r_ref, "> 0");
   inv_rp_ref = 1.0 / r_ref;
+  select_contact_force();
 }
 
 /* ----------------------------------------------------------------------
@@ -235,17 +259,20 @@ template <int PSI> inline double GranSubModNormalSinter::stiffness(double x) con
 
 template <int PSI>
 inline double GranSubModNormalSinter::elastoplastic_force(double delta, double rp, double inv_rp,
-                                                          double &delta_p, bool past_phi) const
+                                                          double &delta_p, bool past_phi,
+                                                          double &k) const
 {
   const double dpc = phi * rp;
-  double f = stiffness<PSI>(delta_p * inv_rp) * (delta - delta_p);
+  k = stiffness<PSI>(delta_p * inv_rp);
+  double f = k * (delta - delta_p);
 
   if (f >= k1 * delta) {
     // on or above the virgin line k1 delta: plastic loading
     const double dl = loading_plastic_overlap(delta, dpc);
     if (dl > delta_p) {
       delta_p = dl;
-      f = stiffness<PSI>(delta_p * inv_rp) * (delta - delta_p);
+      k = stiffness<PSI>(delta_p * inv_rp);
+      f = k * (delta - delta_p);
     }
   } else if (f < -kc * delta) {
     // below the cohesive line -kc delta: the plastic overlap shrinks; beyond dpc
@@ -256,7 +283,8 @@ inline double GranSubModNormalSinter::elastoplastic_force(double delta, double r
     else
       delta_p = cohesive_plastic_overlap(delta, dpc, (delta_p < dpc) ? delta_p : dpc);
     if (delta_p > dpc && beyond <= dpc) delta_p = dpc;
-    f = stiffness<PSI>(delta_p * inv_rp) * (delta - delta_p);
+    k = stiffness<PSI>(delta_p * inv_rp);
+    f = k * (delta - delta_p);
   }
   return f;
 }
@@ -300,16 +328,17 @@ double GranSubModNormalSinter::calculate_forces()
   return (this->*contact_force)();
 }
 
-template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
+template <int PSI, int NS, bool PLAIN> double GranSubModNormalSinter::contact_force_t()
 {
   const PairView c = pair_view();
   const double inv_rp = 1.0 / c.rp;
+  const double inv_scale = c.wall ? 0.5 : 1.0;    // exact: a wall's history holds half
   double *history = &gm->history[history_index];
   if (history[1] < 0.0) cooled_history();
   double delta_p = c.scale * history[0];
   // f_a ~ R_eff (JKR pull-off) and tau_s ~ r_p (Frenkel: tau_s = 2 eta r / (3 gamma))
-  const double size = size_factor(c.rp);
-  fa_contact = fa * size;
+  const double size = PLAIN ? 1.0 : size_factor(c.rp);
+  if (!PLAIN) fa_contact = fa * size;
 
   // the fully sintered limit: delta_p = phi r_p, or with fix sinter/grow's volume rule
   // until an atom of the contact fills its Voronoi cell (cap: geometric bound r_p)
@@ -326,25 +355,25 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
     }
   }
 
-  Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p, past_phi);
+  double k;    // k(delta_p) of the final delta_p
+  Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p, past_phi, k);
 
   if (gm->history_update) {
-    check_timestep(c.scale * kcrit);
+    check_timestep(c.scale);
     // sintering moves delta_p on at the force of the branch update (eq. 4), and the
     // step's force is that of the delta_p stored: the same force the setup of a
     // following run (or a restart) recomputes from the history, so that a run split
     // in two is one run. The branches are applied again to the sintered delta_p
     // (a projection: a second call at the same delta changes nothing).
     // rates of the contact: 1 / (f_a tau) at its temperature and size
-    const bool hot = tau_s > 0.0 || inv_fa_tau_a > 0.0;
-    const double shift = (hot && temperature_dependent) ? inverse_shift() : 1.0;
+    const bool hot = PLAIN || tau_s > 0.0 || inv_fa_tau_a > 0.0;
+    const double shift = (!PLAIN && hot && temperature_dependent) ? inverse_shift() : 1.0;
     if (sinters && hot) {
-      const double size2 = size * size;
-      if (tau_s > 0.0) {
-        double rate = inv_fa_tau * shift / size2;
+      if (PLAIN || tau_s > 0.0) {
+        double rate = PLAIN ? inv_fa_tau : inv_fa_tau * shift / (size * size);
         viscous_rate = rate;    // for melt_viscosity()
         viscous_rp = c.rp;
-        if (pokluda) {
+        if (!PLAIN && pokluda) {
           check_growth();
           rate *= pokluda_factor(delta_p * inv_rp);
         }
@@ -353,16 +382,16 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
       // the adhesion-driven law of the combined variants, the two laws split over the step
       // (n_a = 3, the paper's surface law, with the arithmetic of sinter's n = 3);
       // f_a ~ r_p and tau_a ~ r_p^(2 n_a / 3)
-      if (inv_fa_tau_a > 0.0) {
+      if (!PLAIN && inv_fa_tau_a > 0.0) {
         const double rate_a = inv_fa_tau_a * shift / (size * adhesion_time_factor(size));
         delta_p = (n_a == 3.0)
             ? sinter_step<3>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, cap, cap_na)
             : sinter_step<0>(delta_p, c.rp, inv_rp, Fep, rate_a, gm->dt, n_a, invn_a, cap, cap_na);
       }
-      Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p, past_phi);
+      Fep = elastoplastic_force<PSI>(c.delta, c.rp, inv_rp, delta_p, past_phi, k);
     }
-    history[0] = delta_p / c.scale;
-    history[1] = stiffness<PSI>(delta_p * inv_rp);
+    history[0] = delta_p * inv_scale;
+    history[1] = k;
     // the healing time of the interface (sinter/glass's bond strength): the contact's
     // age while its sintering law is on (also where the volume rule has stopped it), at
     // the reference temperature of tau_s (dt / a_T: the reptation time shifts with
@@ -372,9 +401,12 @@ template <int PSI, int NS> double GranSubModNormalSinter::contact_force_t()
 
   // per-contact output: the state of this step, as single() sees it later
   if (gm->calculate_svector) {
-    gm->svector[index_svector] = delta_p / c.scale;
-    gm->svector[index_svector + 1] = stiffness<PSI>(delta_p * inv_rp);
-    gm->svector[index_svector + 2] = calculate_contact_radius();
+    gm->svector[index_svector] = delta_p * inv_scale;
+    gm->svector[index_svector + 1] = k;
+    // the neck radius, computed once: GranularModel has it when a sub-model asked for it
+    bool given = false;
+    for (auto *sub : gm->sub_models) given = given || (sub && sub->contact_radius_flag);
+    gm->svector[index_svector + 2] = given ? gm->contact_radius : calculate_contact_radius();
   }
 
   return Fep - fa_contact;
@@ -402,31 +434,24 @@ void GranSubModNormalSinter::set_fncrit()
 }
 
 /* ----------------------------------------------------------------------
-   the contact in gm as the pair law sees it: two spheres with r_p = 2 R_eff,
-   or, for a wall, the sphere and its mirror image in the wall (overlap
-   2 delta, r_p = R_eff); the history of a wall contact holds 1/scale of the
-   pair's overlaps
+   the time-step check of every contact (check_timestep()) as one comparison:
+   a contact of stiffness scale kcrit gets fewer than STEPS_PER_COLLISION steps
+   per collision time t_c = pi sqrt(m_eff / k) where
+   m_eff < scale (STEPS_PER_COLLISION dt / pi)^2 kcrit. Warned once per time
+   step value: none after the warning at dt (meff_limit = 0).
 ------------------------------------------------------------------------- */
 
-GranSubModNormalSinter::PairView GranSubModNormalSinter::pair_view() const
+void GranSubModNormalSinter::set_meff_limit()
 {
-  const bool wall = (gm->contact_type != PAIR);
-  const double scale = wall ? 2.0 : 1.0;
-  return {wall, scale, scale * gm->delta, wall ? gm->Reff : 2.0 * gm->Reff};
+  dt_limit = gm->dt;
+  const double ndt = STEPS_PER_COLLISION * gm->dt / MathConst::MY_PI;
+  meff_limit = (gm->dt == dt_warned) ? 0.0 : ndt * ndt * kcrit;
 }
 
-/* ----------------------------------------------------------------------
-   warn (once per time step value) when a contact of stiffness k (a wall
-   contact: that of its mirror pair per wall overlap) gets fewer than
-   STEPS_PER_COLLISION steps per collision time t_c = pi sqrt(m_eff / k)
-------------------------------------------------------------------------- */
-
-void GranSubModNormalSinter::check_timestep(double k)
+void GranSubModNormalSinter::warn_timestep(double k)
 {
-  if (gm->dt == dt_warned) return;
-  const double ndt = STEPS_PER_COLLISION * gm->dt;
-  if (!(MathConst::MY_PI * MathConst::MY_PI * gm->meff < ndt * ndt * k)) return;
   dt_warned = gm->dt;
+  meff_limit = 0.0;
   const double tc = MathConst::MY_PI * sqrt(gm->meff / k);
   error->warning(FLERR,
                  "Timestep {:.6g} too large for {} normal model: collision time at stiffness "

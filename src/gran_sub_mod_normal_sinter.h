@@ -21,6 +21,7 @@ GranSubModStyle(sinter,GranSubModNormalSinter,NORMAL);
 #define GRAN_SUB_MOD_NORMAL_SINTER_H
 
 #include "gran_sub_mod_normal.h"
+#include "granular_model.h"    // the contact, read by the inline accessors of the force loop
 #include "math_const.h"
 
 #include <cmath>
@@ -89,9 +90,10 @@ namespace Granular_NS {
     bigint growth_checked;          // first step of the run checked for fix sinter/grow
     mutable bigint nroot_failed;    // roots of the laws that did not converge
 
-    // the force loop for one psi case and sintering exponent case, chosen in
-    // coeffs_to_local()
+    // the force loop for one psi case, sintering exponent case and set of laws, chosen by
+    // select_contact_force() once the coefficients are read
     double (GranSubModNormalSinter::*contact_force)();
+    void select_contact_force();
     // temperature_dependent = 1 (sinter/wlf): the laws' rates vary from contact to contact
     // with 1 / a_T of the contact's temperature
     int temperature_dependent;
@@ -114,14 +116,17 @@ namespace Granular_NS {
                           const std::function<void(double *, double *)> &mix);
     // Pokluda's neck rate over Frenkel's at the plastic overlap x = delta_p / r_p
     static double pokluda_factor(double x);
-    template <int PSI, int NS> double contact_force_t();
+    // PLAIN: the sintering law alone (no size scaling, temperature, second law or
+    // Pokluda's rate), with the branches of the others compiled out
+    template <int PSI, int NS, bool PLAIN> double contact_force_t();
 
     // the laws for two spheres at overlap delta with r_p = 2 R_eff (inv_rp = 1 / r_p):
     // f_ep = k(delta_p) (delta - delta_p) after the plastic branches update delta_p
+    // (past_phi: a contact of the volume rule, whose delta_p may exceed phi r_p), with
+    // k = k(delta_p) of the updated delta_p
     template <int PSI>
-    // (past_phi: a contact of the volume rule, whose delta_p may exceed phi r_p)
     double elastoplastic_force(double delta, double rp, double inv_rp, double &delta_p,
-                               bool past_phi) const;
+                               bool past_phi, double &k) const;
     // one sintering step of length dt at elasto-plastic force fep (paper eq. 4), with
     // rate = 1/(f_a tau) and exponent e (NS: the compiled case of e, 0: any)
     template <int NS>
@@ -141,10 +146,23 @@ namespace Granular_NS {
       double delta;    // overlap of the pair
       double rp;       // r_p = 2 R_eff of the pair
     };
-    PairView pair_view() const;
-    // a WARNING when a contact of stiffness k gets fewer than STEPS_PER_COLLISION
-    // steps per collision time
-    void check_timestep(double k);
+    PairView pair_view() const
+    {
+      const bool wall = (gm->contact_type != PAIR);
+      const double scale = wall ? 2.0 : 1.0;
+      return {wall, scale, scale * gm->delta, wall ? gm->Reff : 2.0 * gm->Reff};
+    }
+    // a WARNING when a contact of stiffness SCALE kcrit gets fewer than
+    // STEPS_PER_COLLISION steps per collision time t_c = pi sqrt(m_eff / k), i.e. when
+    // m_eff < SCALE meff_limit (meff_limit: that of kcrit at the time step dt_limit)
+    void check_timestep(double scale)
+    {
+      if (gm->dt != dt_limit) set_meff_limit();
+      if (gm->meff < scale * meff_limit) warn_timestep(scale * kcrit);
+    }
+    double dt_limit, meff_limit;
+    void set_meff_limit();
+    void warn_timestep(double k);
     static constexpr double STEPS_PER_COLLISION = 10.0;
     void check_growth();
     // fix sinter/grow's volume rule: its per-atom local solid fraction V0 / V_cell

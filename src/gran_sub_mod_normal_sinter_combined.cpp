@@ -70,6 +70,7 @@ void GranSubModNormalSinter::read_combined_law(int index)
   invn_a = 1.0 / n_a;
   phin_a = pow(phi, n_a);
   inv_fa_tau_a = (tau_a > 0.0) ? 1.0 / (fa * tau_a) : 0.0;
+  select_contact_force();
 }
 
 /* ----------------------------------------------------------------------

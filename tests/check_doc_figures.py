@@ -1786,6 +1786,46 @@ claims(
      lambda: 100 * (vrc("Verlet::run") / vrc("shared no Verlet::run") - 1)),
 )
 
+# the specialised force loop of sinter (bench/README.md), callgrind counts
+HPC = "bench/reference/hotpath_callgrind_22Dec26.csv"
+
+
+def hpc(quantity):
+    return bench(HPC, quantity)
+
+
+def hpc_per_contact(quantity):
+    return hpc(quantity) / hpc("contact evaluations")
+
+
+rows(
+    "bench/README.md",
+    ("| instructions in Pair, sinter / hooke (`in.force`, 200 evaluations) |",
+     lambda: hpc("before force sinter") / hpc("force hooke"), lambda: hpc("after force sinter") / hpc("force hooke")),
+    ("| instructions in Pair, sinter / `gran/hooke/history` |",
+     lambda: hpc("before force sinter") / hpc("force classic"),
+     lambda: hpc("after force sinter") / hpc("force classic")),
+    ("| instructions per simulated second, the layer example's default set-up, 1 rank |",
+     lambda: hpc("before layer per simulated second"), lambda: hpc("after layer per simulated second"),
+     lambda: hpc("after layer per simulated second") / hpc("before layer per simulated second")),
+)
+claims(
+    "bench/README.md",
+    ("The loop costs [[149]] instructions per contact (hooke's\n  normal model [[4]])",
+     lambda: hpc_per_contact("after contact_force_t<1 1 true>"),
+     lambda: hpc_per_contact("hooke GranSubModNormalHooke::calculate_forces")),
+    ("The goal of 1.05 would leave it [[59]]: not met.",
+     lambda: (1.05 * hpc("force hooke") - (hpc("after force sinter") - hpc("after contact_force_t<1 1 true>")))
+     / hpc("contact evaluations")),
+    ("(the same, linear_history) counts [[103.0]] M instructions with sinter against [[131.1]] M",
+     lambda: hpc("after sinter tangential linear_history") / 1e6, lambda: hpc("hooke tangential linear_history") / 1e6),
+    ("`check_contact` cost [[514]] instructions per contact, whatever the sub-models;\n  `gran/hooke/history` does all "
+     "of its work in [[391]].",
+     lambda: (hpc_per_contact("after PairGranular::compute self") + hpc_per_contact(
+         "after GranularModel::calculate_forces self") + hpc_per_contact("after GranularModel::check_contact self")),
+     lambda: hpc_per_contact("force classic")),
+)
+
 # the hot necks' tangential resistance against linear_history (bench/README.md)
 NVC = "bench/reference/neck_viscous_callgrind_17Dec26.csv"
 
