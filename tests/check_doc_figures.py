@@ -282,6 +282,45 @@ def layer(rel, t, name):
         return thermo_at(RUN_LOG[rel], t, LOG_COLUMNS[name])
 
 
+
+# the layer at larger time steps (examples/layer/README.md, Convergence)
+def conv_dt(dt):
+    return LAYER + f"conv_dt{dt}.csv"
+
+
+def conv_at(dt, t, col="x_over_rp"):
+    """change (%) of a column at time t against the default run (reference/layer_n1.csv)"""
+    return 100 * (at(conv_dt(dt), t, col) / at(N1, t, col) - 1)
+
+
+def conv_worst(dt, col):
+    """the largest change (%) of a column over the outputs both runs have (t > 0)"""
+    ref = {float(r["t_s"]): num(r[col]) for r in table(N1)}
+    return max(100 * abs(num(r[col]) / ref[float(r["t_s"])] - 1)
+               for r in table(conv_dt(dt)) if float(r["t_s"]) > 0 and float(r["t_s"]) in ref)
+
+
+def conv_tc():
+    """the collision time at kcrit of the lightest pair, from the time-step WARNING"""
+    with open(path("examples/layer/log.22Dec26.layer_n1_dt5e-4.g++.2")) as f:
+        return float(re.search(r"too large for sinter normal model: collision time at stiffness \S+ is (\S+)",
+                               f.read()).group(1))
+
+
+def conv_lost():
+    """the last thermo time before the run at dt = 1e-3 s lost atoms, and the next one"""
+    with open(path("examples/layer/log.22Dec26.layer_n1_dt1e-3.g++.2")) as f:
+        text = f.read()
+    before = text[:text.index("ERROR: Lost atoms")]
+    times = re.findall(r"^\s+\d+\s+(\d+(?:\.\d*)?)\s", before, re.M)
+    every = float(re.search(r"^variable\s+thermo_every\s+index\s+(\S+)", text, re.M).group(1))
+    return float(times[-1]), float(times[-1]) + every
+
+
+def conv_stop(dt, pattern):
+    with open(path(f"examples/layer/log.22Dec26.layer_n1_dt{dt}.g++.2")) as f:
+        return re.search(pattern, f.read()).group(1)
+
 def lag(rel, t):
     """how far the mean neck of a layer run lies behind Frenkel at t (%)"""
     return 100.0 * (1.0 - layer(rel, t, "x_over_rp") / frenkel(t))
@@ -1749,6 +1788,28 @@ claims(
      lambda: column(S500HC, "t_s")[-1]),
 )
 
+rows(
+    "examples/layer/README.md",
+    *[(f"| {dt} |", lambda dt=dt: conv_tc() / float(dt), *[lambda dt=dt, t=t: conv_at(dt, t) for t in (21, 60, 120, 180)],
+       *[lambda dt=dt, c=c: conv_worst(dt, c) for c in ("x_over_rp", "deltap_over_rp", "coordination")])
+      for dt in ("3e-4", "4e-4", "5e-4")],
+    ("| 8e-4 |", lambda: conv_tc() / 8e-4,
+     lambda: int(conv_stop("8e-4", r"barostat_unstable met on step (\d+)")) * 8e-4,
+     *[lambda c=c: conv_worst("8e-4", c) for c in ("x_over_rp", "deltap_over_rp", "coordination")]),
+    ("| 1e-3 |", lambda: conv_tc() / 1e-3, lambda: conv_lost()[0], lambda: conv_lost()[1],
+     lambda: column(conv_dt("1e-3"), "t_s")[-1],
+     *[lambda c=c: conv_worst("1e-3", c) for c in ("x_over_rp", "deltap_over_rp", "coordination")]),
+)
+claims(
+    "examples/layer/README.md",
+    ("t_c = [[2.35]] ms is the collision time at\n  kcrit of the lightest pair", lambda: conv_tc() * 1e3),
+    ("Up to dt = 5e-4 s ([[2.5]] times the default, [[4.7]] steps per collision) the layer's\n  x/r_p, δ_p/r_p, "
+     "coordination, thickness and width stay within [[0.3]] % of the default's",
+     lambda: 5e-4 / 2e-4, lambda: conv_tc() / 5e-4,
+     lambda: max(conv_worst(dt, c) for dt in ("3e-4", "4e-4", "5e-4")
+                 for c in ("x_over_rp", "deltap_over_rp", "coordination", "thickness_m"))),
+)
+
 # the volume rule's cost (bench/README.md), callgrind counts inside the run loop
 VRC = "bench/reference/volume_rule_callgrind_17Dec26.csv"
 
@@ -1824,6 +1885,36 @@ claims(
      lambda: (hpc_per_contact("after PairGranular::compute self") + hpc_per_contact(
          "after GranularModel::calculate_forces self") + hpc_per_contact("after GranularModel::check_contact self")),
      lambda: hpc_per_contact("force classic")),
+)
+
+# where the layer example's step goes (bench/README.md), callgrind counts
+LYC = "bench/reference/layer_callgrind_22Dec26.csv"
+
+
+def lyc_pct(*quantities):
+    return 100 * sum(bench(LYC, q) for q in quantities) / bench(LYC, "Verlet::run")
+
+
+rows(
+    "bench/README.md",
+    ("| `pair_style granular` (all of it) |", lambda: lyc_pct("PairGranular::compute")),
+    ("| of which: the tangential model (linear_history) |",
+     lambda: lyc_pct("GranSubModTangentialLinearHistory::calculate_forces")),
+    ("| of which: `sinter`'s force loop |", lambda: lyc_pct("contact_force_t<1 1 true>")),
+    ("| of which: `check_contact` (every pair of the neighbour list) |", lambda: lyc_pct("GranularModel::check_contact")),
+    ("| the base wall (`fix wall/gran`, every atom each step) |", lambda: lyc_pct("FixWallGran::post_force")),
+    ("| the barostat (`fix press/berendsen`: its pressure, temperature and remap) |",
+     lambda: lyc_pct("FixPressBerendsen::end_of_step")),
+    ("| the virial tallied each step for the barostat (`Pair::ev_tally_xyz`) |", lambda: lyc_pct("Pair::ev_tally_xyz")),
+    ("| time integration (`fix nve/sphere`) |",
+     lambda: lyc_pct("FixNVESphere::initial_integrate", "FixNVESphere::final_integrate")),
+    ("| clearing the forces |", lambda: lyc_pct("Verlet::force_clear")),
+    ("| communication (periodic images) |", lambda: lyc_pct("CommBrick::forward_comm", "CommBrick::reverse_comm")),
+)
+claims(
+    "bench/README.md",
+    ("So the barostat costs [[6.5]] % of the free layer's instructions",
+     lambda: lyc_pct("FixPressBerendsen::end_of_step", "Pair::ev_tally_xyz")),
 )
 
 # the hot necks' tangential resistance against linear_history (bench/README.md)
