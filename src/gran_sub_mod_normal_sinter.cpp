@@ -437,7 +437,8 @@ void GranSubModNormalSinter::set_fncrit()
    the time-step check of every contact (check_timestep()) as one comparison:
    a contact of stiffness scale kcrit gets fewer than STEPS_PER_COLLISION steps
    per collision time t_c = pi sqrt(m_eff / k) where
-   m_eff < scale (STEPS_PER_COLLISION dt / pi)^2 kcrit. Warned once per time
+   m_eff < scale (STEPS_PER_COLLISION dt / pi)^2 kcrit; check_stiffness() is
+   the same test for a contact of its own stiffness k. Warned once per time
    step value: none after the warning at dt (meff_limit = 0).
 ------------------------------------------------------------------------- */
 
@@ -446,6 +447,13 @@ void GranSubModNormalSinter::set_meff_limit()
   dt_limit = gm->dt;
   const double ndt = STEPS_PER_COLLISION * gm->dt / MathConst::MY_PI;
   meff_limit = (gm->dt == dt_warned) ? 0.0 : ndt * ndt * kcrit;
+}
+
+void GranSubModNormalSinter::check_stiffness(double k)
+{
+  if (gm->dt == dt_warned) return;
+  const double ndt = STEPS_PER_COLLISION * gm->dt;
+  if (MathConst::MY_PI * MathConst::MY_PI * gm->meff < ndt * ndt * k) warn_timestep(k);
 }
 
 void GranSubModNormalSinter::warn_timestep(double k)

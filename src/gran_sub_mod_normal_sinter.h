@@ -160,7 +160,9 @@ namespace Granular_NS {
       if (gm->dt != dt_limit) set_meff_limit();
       if (gm->meff < scale * meff_limit) warn_timestep(scale * kcrit);
     }
-    double dt_limit, meff_limit;
+    // of a contact whose stiffness k varies (sinter/glass: 2 E* a): the same test
+    void check_stiffness(double k);
+    double dt_limit, meff_limit;    // meff_limit holds for dt = dt_limit (-1: not set yet)
     void set_meff_limit();
     void warn_timestep(double k);
     static constexpr double STEPS_PER_COLLISION = 10.0;

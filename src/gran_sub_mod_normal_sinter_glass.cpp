@@ -252,7 +252,7 @@ double GranSubModNormalSinterGlass::calculate_forces()
         gm->history[tangential->history_index + i] = 0.0;
     }
     // the stiffest state of this contact, 2 E* a (per wall overlap: 2 x that)
-    check_timestep(pv.scale * 2.0 * Estar * a);
+    check_stiffness(pv.scale * 2.0 * Estar * a);
   }
   if (gm->calculate_svector) {
     gm->svector[index_svector] = delta0 / pv.scale;

@@ -142,6 +142,27 @@ TEST(ErrorsMore, TimestepWarning)
   delete lmp;
 }
 
+// sinter/glass checks the time step against its own stiffness 2 E* a, which grows with
+// the neck: m_eff = 2.09, a = 0.032 (delta = 0.001), E* = 1709: 2 E* a = 108, t_c = 0.44
+TEST(ErrorsMore, GlassTimestepWarning)
+{
+  auto *lmp = open_lammps();
+  cmds(lmp, two_atoms());
+  cmd(lmp, "pair_coeff * * sinter " + GOOD + REST);
+  cmd(lmp, "fix 1 all nve/sphere");
+  cmd(lmp, "timestep 1e-4");
+  cmd(lmp, "run 10 post no");
+  cmd(lmp, "pair_coeff * * sinter/glass 3000 0.5 0.35 40 100 1 0" + REST);
+  for (const char *dt : {"0.1", "1e-4", "0.12"}) {
+    cmd(lmp, std::string("timestep ") + dt);
+    const std::string out = screen_of(lmp, "run 2 post no");
+    EXPECT_EQ(out.find("too large for sinter/glass normal model") != std::string::npos,
+              std::string(dt) != "1e-4")
+        << dt << ": " << out;
+  }
+  delete lmp;
+}
+
 TEST(ErrorsMore, NeckRadiusNeedsGranular)
 {
   auto *lmp = open_lammps();
