@@ -1810,6 +1810,36 @@ claims(
                  for c in ("x_over_rp", "deltap_over_rp", "coordination", "thickness_m"))),
 )
 
+# the heating cases at dt = 5e-4 s (examples/heating/README.md)
+def heat_dt(T, hold, col, larger=True):
+    h = "" if hold == 180 else f"_hold{hold}"
+    rel = (f"examples/heating/reference/dt5e-4/heating_T{T}_dt5e-4{h}.csv" if larger
+           else f"examples/heating/reference/heating_T{T}{h}.csv")
+    return num(table(rel)[-1][col])
+
+
+def heat_dt_change(T, hold, col):
+    return 100 * (heat_dt(T, hold, col) / heat_dt(T, hold, col, larger=False) - 1)
+
+
+HEAT_DT_COLS = ("x_over_rp", "deltap_over_rp", "coordination", "thickness_m")
+rows(
+    "examples/heating/README.md",
+    *[(f"| {T} °C, {hold} s |",
+       lambda T=T, hold=hold: heat_dt(T, hold, "x_over_rp", larger=False),
+       *[lambda T=T, hold=hold, c=c: heat_dt_change(T, hold, c) for c in HEAT_DT_COLS])
+      for T in (100, 110) for hold in (20, 60, 180)],
+)
+claims(
+    "examples/heating/README.md",
+    ("Every quenched figure moves by less than [[0.4]] %",
+     lambda: math.ceil(10 * max(abs(heat_dt_change(T, h, c)) for T in (100, 110) for h in (20, 60, 180)
+                                for c in HEAT_DT_COLS)) / 10),
+    ("([[4.7]] at kcrit) is printed", lambda: float(re.search(
+        r"too large for sinter/wlf normal model: collision time at stiffness \S+ is (\S+)",
+        open(path("examples/heating/log.22Dec26.heating_T100_dt5e-4.g++.1")).read()).group(1)) / 5e-4),
+)
+
 # the volume rule's cost (bench/README.md), callgrind counts inside the run loop
 VRC = "bench/reference/volume_rule_callgrind_17Dec26.csv"
 
