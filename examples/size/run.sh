@@ -18,6 +18,9 @@
 #   --sites N         indentation sites per layer, 1..3 (default 3)
 #   --hold S          hold time in s (default 60)
 #   --tc S            collision time in s (default 0.01; dt = tc / 25)
+#   --steps-per-tc N  time steps per collision time of the heating and the test (default
+#                     25: dt = tc / N; the deposit keeps 25, so that the packing is the
+#                     same; 10 is 2.5 times the default step)
 #   --model M         sinter (default: the radii stay fixed) or growth (radii that grow
 #                     at constant volume during heating, fix sinter/grow)
 #   --limit L         phi (default, the paper's) or volume (a contact stops once a
@@ -46,12 +49,12 @@ here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 python=/usr/bin/python3
 lmp=$top/build/lmp out=$here/out jobs=$(nproc) radii="0.25 0.5 0.75 1.5 2"
-temps="90 95 100 105 110" natoms=1000 sites=3 hold=60 tc=0.01 model=sinter limit=phi
+temps="90 95 100 105 110" natoms=1000 sites=3 hold=60 tc=0.01 steps=25 model=sinter limit=phi
 split=yes heat_only=0 press=0 cool=0 heal=no yield=fixed
 if [ "${1:-}" = __job ]; then
   # a job of the stages below: the settings come from the main call
   job=1; shift
-  lmp=$SIZE_LMP out=$SIZE_OUT natoms=$SIZE_NATOMS hold=$SIZE_HOLD tc=$SIZE_TC model=$SIZE_MODEL limit=$SIZE_LIMIT
+  lmp=$SIZE_LMP out=$SIZE_OUT natoms=$SIZE_NATOMS hold=$SIZE_HOLD tc=$SIZE_TC steps=$SIZE_STEPS model=$SIZE_MODEL limit=$SIZE_LIMIT
   press=$SIZE_PRESS cool=$SIZE_COOL heal=$SIZE_HEAL yield=$SIZE_YIELD
 else
   job=0
@@ -67,6 +70,7 @@ while [ $job = 0 ] && [ $# -gt 0 ]; do
     --sites) sites=$2; shift 2 ;;
     --hold) hold=$2; shift 2 ;;
     --tc) tc=$2; shift 2 ;;
+    --steps-per-tc) steps=$2; shift 2 ;;
     --model) model=$2; shift 2 ;;
     --limit) limit=$2; shift 2 ;;
     --split) split=$2; shift 2 ;;
@@ -85,7 +89,9 @@ if [ $job = 1 ]; then
   what=$1 r=$2
   cd "$out/r$r"
   eval "$("$python" "$top/tools/size_series.py" setup --radius "$r" --natoms "$natoms")"
-  dt=$("$python" -c "print($tc / 25)")
+  # the heating and the test at tc / steps; the deposit always at tc / 25, so that a
+  # run at other steps starts from the same packing
+  dt=$("$python" -c "print($tc / $steps)") dt_deposit=$("$python" -c "print($tc / 25)")
   t0=$(date +%s)
   echo "[size] start: $* (log in $out/r$r)"
   case $what in
@@ -95,7 +101,7 @@ if [ $job = 1 ]; then
       P=$press; [ "$press" = capillary ] && P=$("$python" -c "print('%.4g' % (12.9 * 0.072 / ($r * 1e-6)))")
       "$lmp" -in "$top/examples/layer/in.deposit" -log log.deposit -screen none \
         -var potentials "$top/potentials" -var params "$params" -var natoms "$natoms" \
-        -var L "$L" -var dt "$dt" -var restart deposit.restart -var press "$P"
+        -var L "$L" -var dt "$dt_deposit" -var restart deposit.restart -var press "$P"
       how=""; [ "$P" = 0 ] || how=", pressed at $P Pa"
       echo "[size] r = $r um: deposited $natoms particles$how, box $L m ($(( $(date +%s) - t0 )) s)" ;;
     heat)
@@ -145,13 +151,15 @@ in_range() { "$python" -c "import sys; v = float('$2'); print('%g' % v) if $3 <=
   { echo "ERROR: run.sh: $1 must be ${5:-a number} in [$3, $4), not '$2'" >&2; exit 2; }; }
 [ "$press" = capillary ] || press=$(in_range --press "$press" 0 1e12 "'capillary' or a number")
 cool=$(in_range --cool-strain "$cool" 0 0.05)
+steps=$(in_range --steps-per-tc "$steps" 4 1001)
 case $yield in fixed | cavity) ;; *) echo "ERROR: run.sh: --yield is fixed or cavity, not '$yield'" >&2; exit 2 ;; esac
 mkdir -p "$out/params"
 out=$(cd "$out" && pwd)
 # outputs are reused by name: a folder made with other settings is not mixed with these
 # (a folder without the file holds the defaults)
-stamp_of() { echo "press $1 model $model limit $limit natoms $natoms hold $hold tc $tc | cool $2 heal $3 yield $4"; }
-stamp=$(stamp_of "$press" "$cool" "$heal" "$yield")
+# (the steps per collision time only where they are not the default 25)
+stamp_of() { echo "press $1 model $model limit $limit natoms $natoms hold $hold tc $tc${5:+ steps $5} | cool $2 heal $3 yield $4"; }
+stamp=$(stamp_of "$press" "$cool" "$heal" "$yield" "$([ "$steps" = 25 ] || echo "$steps")")
 old=$(stamp_of 0 0 no fixed)
 [ -f "$out/settings" ] && old=$(cat "$out/settings")
 if [ "$old" != "$stamp" ] && [ -n "$(ls "$out"/r*/*.restart 2> /dev/null)" ]; then
@@ -159,7 +167,7 @@ if [ "$old" != "$stamp" ] && [ -n "$(ls "$out"/r*/*.restart 2> /dev/null)" ]; th
   exit 2
 fi
 echo "$stamp" > "$out/settings"
-export SIZE_LMP=$lmp SIZE_OUT=$out SIZE_NATOMS=$natoms SIZE_HOLD=$hold SIZE_TC=$tc SIZE_MODEL=$model SIZE_LIMIT=$limit
+export SIZE_LMP=$lmp SIZE_OUT=$out SIZE_NATOMS=$natoms SIZE_HOLD=$hold SIZE_TC=$tc SIZE_STEPS=$steps SIZE_MODEL=$model SIZE_LIMIT=$limit
 export SIZE_PRESS=$press SIZE_COOL=$cool SIZE_HEAL=$heal SIZE_YIELD=$yield
 start=$(date +%s)
 

@@ -52,5 +52,7 @@ done <<CASES
 --press dry|ERROR: run.sh: --press must be 'capillary' or a number in [0, 1e12), not 'dry'
 --cool-strain 0.05|ERROR: run.sh: --cool-strain must be a number in [0, 0.05), not '0.05'
 --yield soft|ERROR: run.sh: --yield is fixed or cavity, not 'soft'
+--steps-per-tc 2|ERROR: run.sh: --steps-per-tc must be a number in [4, 1001), not '2'
+--out $out/series --steps-per-tc 10|ERROR: run.sh: $out/series holds cases made with other settings
 CASES
 echo "example_size: all checks passed"
