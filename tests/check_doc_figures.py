@@ -1840,6 +1840,50 @@ claims(
         open(path("examples/heating/log.22Dec26.heating_T100_dt5e-4.g++.1")).read()).group(1)) / 5e-4),
 )
 
+# the size series at other time steps (examples/size/README.md, Convergence)
+SZC = "examples/size/reference/convergence/"
+
+
+def szc(case, r, col):
+    """a row of a convergence case; "series": reference/size.csv itself"""
+    rel = "examples/size/reference/size.csv" if case == "series" else SZC + case + "/size.csv"
+    return value(rel, col, r_um=r, T_C=110)
+
+
+def szc_pair(case, col, scale=1.0):
+    return [lambda: szc(case, 0.25, col) * scale, lambda: szc(case, 2, col) * scale]
+
+
+def szc_change(case, r, col):
+    return 100 * (szc(case, r, col) / szc("steps25", r, col) - 1)
+
+
+rows(
+    "examples/size/README.md",
+    *[(prefix, *szc_pair(case, "x_over_rp"), *szc_pair(case, "coordination"), *szc_pair(case, "thickness_over_d"),
+       lambda case=case: szc(case, 0.25, "E_red_MPa"), lambda case=case: szc(case, 0.25, "E_red_sd_MPa"),
+       lambda case=case: szc(case, 2, "E_red_MPa"), lambda case=case: szc(case, 2, "E_red_sd_MPa"))
+      for prefix, case in (("| 25 steps per t_c (the series) |", "series"), ("| 24 steps per t_c |", "steps24"),
+                           ("| 10 steps per t_c |", "steps10"))],
+    *[(prefix, lambda case=case: szc(case, 0.25, "E_red_MPa"), lambda case=case: szc(case, 0.25, "E_red_sd_MPa"),
+       lambda case=case: szc(case, 2, "E_red_MPa"), lambda case=case: szc(case, 2, "E_red_sd_MPa"))
+      for prefix, case in (("| heated at 10, tested at 25 | | | |", "heated10_tested25"),
+                           ("| heated at 25, tested at 10 | | | |", "heated25_tested10"))],
+)
+claims(
+    "examples/size/README.md",
+    ("x/r_p moves by at most [[0.26]] % at 10 steps; the coordination and\n  the thickness by up to [[1.3]] %, and by "
+     "up to [[1.1]] % already at 24 steps",
+     lambda: max(abs(szc_change("steps10", r, "x_over_rp")) for r in (0.25, 2)),
+     lambda: max(abs(szc_change("steps10", r, c)) for r in (0.25, 2) for c in ("coordination", "thickness_over_d")),
+     lambda: max(abs(szc_change("steps24", r, c)) for r in (0.25, 2) for c in ("coordination", "thickness_over_d"))),
+    ("(within\n  [[3.1]] %)", lambda: max(abs(100 * (szc("heated25_tested10", r, "E_red_MPa") / szc("steps25", r, "E_red_MPa")
+                                                  - 1)) for r in (0.25, 2))),
+    ("for a step 4 % smaller ([[−27]] % and\n  [[−14]] %) as for one 2.5 times larger ([[−9]] % and [[+32]] %)",
+     lambda: szc_change("steps24", 0.25, "E_red_MPa"), lambda: szc_change("steps24", 2, "E_red_MPa"),
+     lambda: szc_change("steps10", 0.25, "E_red_MPa"), lambda: szc_change("steps10", 2, "E_red_MPa")),
+)
+
 # the volume rule's cost (bench/README.md), callgrind counts inside the run loop
 VRC = "bench/reference/volume_rule_callgrind_17Dec26.csv"
 
