@@ -1929,6 +1929,11 @@ def hpc(quantity):
     return bench(HPC, quantity)
 
 
+def hpt(which):
+    """the fastest of the three interleaved runs (bench/reference/hotpath_timing_22Dec26.csv)"""
+    return min(bench("bench/reference/hotpath_timing_22Dec26.csv", f"{which} {i}") for i in (1, 2, 3))
+
+
 def hpc_per_contact(quantity):
     return hpc(quantity) / hpc("contact evaluations")
 
@@ -1940,6 +1945,9 @@ rows(
     ("| instructions in Pair, sinter / `gran/hooke/history` |",
      lambda: hpc("before force sinter") / hpc("force classic"),
      lambda: hpc("after force sinter") / hpc("force classic")),
+    ("| loop time, the layer example's default set-up, 20 000 steps on 2 ranks (fastest of 3, interleaved; "
+     "`hotpath_timing_22Dec26.csv`) |", lambda: hpt("before loop"), lambda: hpt("after loop"),
+     lambda: hpt("after loop") / hpt("before loop"), lambda: hpt("after pair") / hpt("before pair")),
     ("| instructions per simulated second, the layer example's default set-up, 1 rank |",
      lambda: hpc("before layer per simulated second"), lambda: hpc("after layer per simulated second"),
      lambda: hpc("after layer per simulated second") / hpc("before layer per simulated second")),
