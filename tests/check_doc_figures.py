@@ -1802,7 +1802,11 @@ rows(
 )
 claims(
     "examples/layer/README.md",
-    ("t_c = [[2.35]] ms is the collision time at\n  kcrit of the lightest pair", lambda: conv_tc() * 1e3),
+    ("t_min = [[2.35]] ms is the collision time at kcrit of the lightest pair", lambda: conv_tc() * 1e3),
+    ("at 2.5 times the\n  step the heating cases stay within [[0.4]] %", lambda: math.ceil(10 * max(
+        abs(heat_dt_change(T, h, c)) for T in (100, 110) for h in (20, 60, 180) for c in HEAT_DT_COLS)) / 10),
+    ("but the size\n  series' E_red moves by [[−9]] to [[+32]] %", lambda: szc_change("steps10", 0.25, "E_red_MPa"),
+     lambda: szc_change("steps10", 2, "E_red_MPa")),
     ("Up to dt = 5e-4 s ([[2.5]] times the default, [[4.7]] steps per collision) the layer's\n  x/r_p, δ_p/r_p, "
      "coordination, thickness and width stay within [[0.3]] % of the default's",
      lambda: 5e-4 / 2e-4, lambda: conv_tc() / 5e-4,
@@ -1832,10 +1836,12 @@ rows(
 )
 claims(
     "examples/heating/README.md",
+    ("series' E_red moves by [[−9]] to [[+32]] % (`examples/size/README.md`, The time step).",
+     lambda: szc_change("steps10", 0.25, "E_red_MPa"), lambda: szc_change("steps10", 2, "E_red_MPa")),
     ("Every quenched figure moves by less than [[0.4]] %",
      lambda: math.ceil(10 * max(abs(heat_dt_change(T, h, c)) for T in (100, 110) for h in (20, 60, 180)
                                 for c in HEAT_DT_COLS)) / 10),
-    ("([[4.7]] at kcrit) is printed", lambda: float(re.search(
+    ("than 10 steps\" ([[4.7]] at kcrit)", lambda: float(re.search(
         r"too large for sinter/wlf normal model: collision time at stiffness \S+ is (\S+)",
         open(path("examples/heating/log.22Dec26.heating_T100_dt5e-4.g++.1")).read()).group(1)) / 5e-4),
 )
@@ -1872,6 +1878,8 @@ rows(
 )
 claims(
     "examples/size/README.md",
+    ("gives `reference/size.csv`'s rows (E_red [[446.415]] and [[250.049]] MPa).",
+     lambda: szc("steps25", 0.25, "E_red_MPa"), lambda: szc("steps25", 2, "E_red_MPa")),
     ("x/r_p moves by at most [[0.26]] % at 10 steps; the coordination and\n  the thickness by up to [[1.3]] %, and by "
      "up to [[1.1]] % already at 24 steps",
      lambda: max(abs(szc_change("steps10", r, "x_over_rp")) for r in (0.25, 2)),
@@ -1946,7 +1954,7 @@ rows(
      lambda: hpc("before force sinter") / hpc("force classic"),
      lambda: hpc("after force sinter") / hpc("force classic")),
     ("| loop time, the layer example's default set-up, 20 000 steps on 2 ranks (fastest of 3, interleaved; "
-     "`hotpath_timing_22Dec26.csv`) |", lambda: hpt("before loop"), lambda: hpt("after loop"),
+     "`bench/reference/hotpath_timing_22Dec26.csv`) |", lambda: hpt("before loop"), lambda: hpt("after loop"),
      lambda: hpt("after loop") / hpt("before loop"), lambda: hpt("after pair") / hpt("before pair")),
     ("| instructions per simulated second, the layer example's default set-up, 1 rank |",
      lambda: hpc("before layer per simulated second"), lambda: hpc("after layer per simulated second"),
@@ -1957,10 +1965,11 @@ claims(
     ("The loop costs [[149]] instructions per contact (hooke's\n  normal model [[4]])",
      lambda: hpc_per_contact("after contact_force_t<1 1 true>"),
      lambda: hpc_per_contact("hooke GranSubModNormalHooke::calculate_forces")),
-    ("The goal of 1.05 would leave it [[59]]: not met.",
+    ("The Results table's [[1.14]] above is of 15 Dec", lambda: bench(B, "instructions in Pair, sinter / hooke (callgrind)")),
+    ("A ratio sinter / hooke of 1.05 would leave it [[59]].",
      lambda: (1.05 * hpc("force hooke") - (hpc("after force sinter") - hpc("after contact_force_t<1 1 true>")))
      / hpc("contact evaluations")),
-    ("(the same, linear_history) counts [[103.0]] M instructions with sinter against [[131.1]] M",
+    ("model (the same, linear_history) counts [[103.0]] M instructions with sinter against\n  [[131.1]] M with hooke.",
      lambda: hpc("after sinter tangential linear_history") / 1e6, lambda: hpc("hooke tangential linear_history") / 1e6),
     ("`check_contact` cost [[514]] instructions per contact, whatever the sub-models;\n  `gran/hooke/history` does all "
      "of its work in [[391]].",
@@ -2234,12 +2243,12 @@ rows(
        lambda k=k: f4f_broken(k), lambda k=k: f4f(k, "h_max") * 1e6, lambda k=k: f4f(k, "P_peak") * 1e3,
        lambda k=k: f4f(k, "h_r") * 1e6, lambda k=k: f4f(k, "recovered"), lambda k=k: f4f(k, "crater") * 1e6)
       for k, label in (("a", "unsintered"), ("b", "90 °C"), ("c", "100 °C"), ("d", "110 °C"))],
-    (("| the model (the first table) |", "One cause at a time on (d), each on the films it needs"),
+    (("| the model (the first table, `figure4/`) |", "One cause at a time on (d), each on the films it needs"),
      lambda: f4("110 C", "h_max") * 1e6, lambda: f4("110 C", "h_r") * 1e6, lambda: f4("110 C", "recovered"),
      lambda: f4("110 C", "E_red") / 1e6),
-    (("| cooled on the substrate | ", "One cause at a time on (d), each on the films it needs"), lambda: f4c("d", "h_max") * 1e6, lambda: f4c("d", "h_r") * 1e6,
+    (("| cooled on the substrate (`figure4_cooled/`) |", "One cause at a time on (d), each on the films it needs"), lambda: f4c("d", "h_max") * 1e6, lambda: f4c("d", "h_r") * 1e6,
      lambda: f4c("d", "recovered"), lambda: f4c("d", "E_red") / 1e6),
-    (("| each contact's yield pressure | ", "One cause at a time on (d), each on the films it needs"), lambda: f4y("110 C", "h_max") * 1e6,
+    (("| each contact's yield pressure (`figure4_cavity/`) |", "One cause at a time on (d), each on the films it needs"), lambda: f4y("110 C", "h_max") * 1e6,
      lambda: f4y("110 C", "h_r") * 1e6, lambda: f4y("110 C", "recovered"), lambda: f4y("110 C", "E_red") / 1e6),
     (("| healed bonds (`--heal`, poured films made again) |", "One cause at a time on (d), each on the films it needs"),
      lambda: f4f("d", "h_max", F4F_HEAL) * 1e6, lambda: f4f("d", "h_r", F4F_HEAL) * 1e6,
@@ -2247,18 +2256,22 @@ rows(
     (("| dried from a dispersion (`--press capillary`) |", "One cause at a time on (d), each on the films it needs"), lambda: f4f("d", "h_max", F4F_PRESS) * 1e6,
      lambda: f4f("d", "h_r", F4F_PRESS) * 1e6, lambda: f4f("d", "recovered", F4F_PRESS),
      lambda: f4f("d", "E_red", F4F_PRESS) / 1e6),
-    (("| **the four together** |", "One cause at a time on (d), each on the films it needs"), lambda: f4f("d", "h_max") * 1e6, lambda: f4f("d", "h_r") * 1e6,
+    (("| **the four together** (`figure4_film/`) |", "One cause at a time on (d), each on the films it needs"), lambda: f4f("d", "h_max") * 1e6, lambda: f4f("d", "h_r") * 1e6,
      lambda: f4f("d", "recovered"), lambda: f4f("d", "E_red") / 1e6),
-    (("| no pressure limit and no bond failure anywhere (poured) |", "One cause at a time on (d), each on the films it needs"), lambda: f4("110 C, elastic", "h_max", F4C) * 1e6,
+    (("| no pressure limit and no bond failure anywhere (poured; `figure4/controls_110C.csv`) |", "One cause at a time on (d), each on the films it needs"), lambda: f4("110 C, elastic", "h_max", F4C) * 1e6,
      lambda: f4("110 C, elastic", "h_r", F4C) * 1e6, lambda: f4("110 C, elastic", "recovered", F4C)),
 )
 claims(
     I,
-    ("with τ_rep = [[6.4e7]] s at 90 °C and [[2.4e4]] s at\n100 °C, the largest healed fraction of a bond is "
-     "[[0.032]] and [[0.229]] ([[0.861]] at 110 °C, where\nτ_rep = [[125.5]] s)", lambda: f4f_tau_rep(90),
-     lambda: f4f_tau_rep(100), lambda: f4f_healed(90), lambda: f4f_healed(100), lambda: f4f_healed(110),
-     lambda: f4f_tau_rep(110)),
-    ("those films are loose piles ([[1784]]–[[2396]] particles drift up\nonce the tip has gone) and give way at "
+    ("with τ_rep = [[6.4e7]] s at 90 °C\nand [[2.4e4]] s at 100 °C, the largest healed fraction of a bond is "
+     "[[0.032]] and [[0.229]] ([[0.861]]\nat 110 °C, where τ_rep = [[125.5]] s; [[0]] in the unsintered film",
+     lambda: f4f_tau_rep(90), lambda: f4f_tau_rep(100), lambda: f4f_healed(90), lambda: f4f_healed(100),
+     lambda: f4f_healed(110), lambda: f4f_tau_rep(110), lambda: f4f_healed("unsintered")),
+    ("With the four, the cooling breaks [[99]]–[[100]] % of (a)'s and (b)'s necks and [[57]] % of (c)'s,\n"
+     "against [[23]]–[[26]] % when the poured films are cooled alone",
+     lambda: min(f4f_broken(k) for k in "ab"), lambda: max(f4f_broken(k) for k in "ab"), lambda: f4f_broken("c"),
+     lambda: min(f4c_broken(k) for k in "ab"), lambda: max(f4c_broken(k) for k in "ab")),
+    ("Those films are loose piles ([[1784]]–[[2396]]\nparticles drift up once the tip has gone) and give way at "
      "[[0.02]]–[[0.05]] mN", lambda: min(f4f(k, "risen_after") for k in "abc"),
      lambda: max(f4f(k, "risen_after") for k in "abc"), lambda: min(f4f(k, "P_peak") for k in "abc") * 1e3,
      lambda: max(f4f(k, "P_peak") for k in "abc") * 1e3),
@@ -2267,19 +2280,19 @@ claims(
      lambda: f4f("d", "recovered")),
     ("the dried film ([[0.414]]) and each\n  contact's yield pressure ([[0.474]])",
      lambda: f4f("d", "recovered", F4F_PRESS), lambda: f4y("110 C", "recovered")),
-    ("only without their\n  flattening and the necks' failure does the film come back ([[0.967]])",
+    ("only without the\n  contacts' flattening and the necks' failure does the film come back ([[0.967]])",
      lambda: f4("110 C, elastic", "recovered", F4C)),
-    ("has\n  x/r_p = [[0.119]] and still reaches [[5]] µm, with at most [[1.83]] mN; the 110 °C film\n"
-     "  (x/r_p = [[0.422]]) stops at the limit.",
+    ("has x/r_p = [[0.119]] and still reaches [[5]] µm,\n  with at most [[1.83]] mN; the 110 °C film "
+     "(x/r_p = [[0.422]]) stops at the limit.",
      lambda: f4f_neck("d", F4F + "T105/T105.csv"), lambda: f4f("105 C", "h_max", F4F_105) * 1e6,
      lambda: f4f("105 C", "P_peak", F4F_105) * 1e3, lambda: f4f_neck("d")),
     ("healing alone, the poured 100 °C film gives way\n  at [[0.094]] mN against [[0.57]] mN",
      lambda: f4f("c", "P_peak", F4F_HEAL) * 1e3, lambda: f4("100 C", "P_peak") * 1e3),
-    ("necks of\n  more than [[0.12]] r_p, twice the model's [[0.057]]",
+    ("necks of more than [[0.12]] r_p, twice the model's [[0.057]]",
      lambda: f4f_neck("d", F4F + "T105/T105.csv"), lambda: f4f_neck("c")),
-    ("The four together took [[40.6]] min in two calls", lambda: sum(f4f_minutes())),
-    ("the pressed deposit [[2.9]] min, the 100 and\n110 °C films [[21.8]] min two at a time, the 90 °C film "
-     "[[6.5]] min, the four indentations\n[[9.5]] min.", *[lambda i=i: f4f_minutes()[i] for i in range(4)]),
+    ("The four together took [[40.6]] min", lambda: sum(f4f_minutes())),
+    ("the pressed deposit [[2.9]] min, the 100 and 110 °C films\n[[21.8]] min two at a time, the 90 °C film "
+     "[[6.5]] min, the four indentations [[9.5]] min.", *[lambda i=i: f4f_minutes()[i] for i in range(4)]),
 )
 
 def f4_stage(name, pattern):
