@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace sinter_test;
@@ -121,24 +122,28 @@ TEST(ErrorsMore, MixingDifferentExponents)
   delete lmp;
 }
 
+// runs of 2 steps at each time step in turn: whether each printed the time-step WARNING
+// of normal model LAW, against WARNS
+void expect_timestep_warnings(LAMMPS_NS::LAMMPS *lmp, const std::string &law,
+                              const std::vector<std::pair<std::string, bool>> &cases)
+{
+  for (const auto &c : cases) {
+    cmd(lmp, "timestep " + c.first);
+    const std::string out = screen_of(lmp, "run 2 post no");
+    EXPECT_EQ(out.find("too large for " + law + " normal model") != std::string::npos, c.second)
+        << law << ", dt " << c.first << ": " << out;
+  }
+}
+
+// m_eff = 2.09 kg, kcrit = 1e4 N/m: t_c = 0.045 s; dt = 0.01 gives 4.5 steps. A small
+// enough time step is quiet; a new too large one warns again
 TEST(ErrorsMore, TimestepWarning)
 {
   auto *lmp = open_lammps();
   cmds(lmp, two_atoms());
   cmd(lmp, "pair_coeff * * sinter " + GOOD + REST);
   cmd(lmp, "fix 1 all nve/sphere");
-  // m_eff = 2.09 kg, kcrit = 1e4 N/m: t_c = 0.045 s; dt = 0.01 gives 4.5 steps
-  cmd(lmp, "timestep 0.01");
-  std::string out = screen_of(lmp, "run 2");
-  EXPECT_NE(out.find("too large for sinter normal model"), std::string::npos) << out;
-  // a small enough time step is quiet; a new too large one warns again
-  for (const char *dt : {"1e-3", "0.02"}) {
-    cmd(lmp, std::string("timestep ") + dt);
-    out = screen_of(lmp, "run 2");
-    EXPECT_EQ(out.find("too large for sinter normal model") != std::string::npos,
-              std::string(dt) == "0.02")
-        << dt << ": " << out;
-  }
+  expect_timestep_warnings(lmp, "sinter", {{"0.01", true}, {"1e-3", false}, {"0.02", true}});
   delete lmp;
 }
 
@@ -153,13 +158,7 @@ TEST(ErrorsMore, GlassTimestepWarning)
   cmd(lmp, "timestep 1e-4");
   cmd(lmp, "run 10 post no");
   cmd(lmp, "pair_coeff * * sinter/glass 3000 0.5 0.35 40 100 1 0" + REST);
-  for (const char *dt : {"0.1", "1e-4", "0.12"}) {
-    cmd(lmp, std::string("timestep ") + dt);
-    const std::string out = screen_of(lmp, "run 2 post no");
-    EXPECT_EQ(out.find("too large for sinter/glass normal model") != std::string::npos,
-              std::string(dt) != "1e-4")
-        << dt << ": " << out;
-  }
+  expect_timestep_warnings(lmp, "sinter/glass", {{"0.1", true}, {"1e-4", false}, {"0.12", true}});
   delete lmp;
 }
 
