@@ -87,6 +87,7 @@ GranSubModNormalSinter::GranSubModNormalSinter(GranularModel *gm, LAMMPS *lmp) :
   Fep = 0.0;
   inv_rp_ref = 0.0;
   fa_contact = 0.0;
+  radius_given = false;
   viscous_rate = viscous_rp = 0.0;
   temperature_dependent = 0;
   tau_a = NULL_COEFF;
@@ -404,12 +405,21 @@ template <int PSI, int NS, bool PLAIN> double GranSubModNormalSinter::contact_fo
     gm->svector[index_svector] = delta_p * inv_scale;
     gm->svector[index_svector + 1] = k;
     // the neck radius, computed once: GranularModel has it when a sub-model asked for it
-    bool given = false;
-    for (auto *sub : gm->sub_models) given = given || (sub && sub->contact_radius_flag);
-    gm->svector[index_svector + 2] = given ? gm->contact_radius : calculate_contact_radius();
+    gm->svector[index_svector + 2] = radius_given ? gm->contact_radius : calculate_contact_radius();
   }
 
   return Fep - fa_contact;
+}
+
+/* ----------------------------------------------------------------------
+   GranularModel::contact_radius_flag is protected: the same test on its
+   sub-models, once they are all defined
+------------------------------------------------------------------------- */
+
+void GranSubModNormalSinter::init()
+{
+  radius_given = false;
+  for (auto *sub : gm->sub_models) radius_given = radius_given || (sub && sub->contact_radius_flag);
 }
 
 /* ----------------------------------------------------------------------

@@ -49,6 +49,8 @@ namespace Granular_NS {
     // the contact radius (mindlin, marshall, viscoelastic damping, heat) see
     double calculate_contact_radius() override;
     void set_fncrit() override;
+    // after all sub-models are defined: whether GranularModel computes the contact radius
+    void init() override;
 
     // neck radius: radius of the circle in which two spheres (radii r1, r2, centre
     // distance r1 + r2 - delta) intersect; r2 = 0 stands for a flat wall
@@ -79,6 +81,7 @@ namespace Granular_NS {
     // (tau_a: adhesion_time_factor()); inv_rp_ref = 1 / r_ref, 0: no scaling
     double inv_rp_ref;
     double fa_contact;                  // f_a of the last contact computed
+    bool radius_given;                  // a sub-model asked GranularModel for contact_radius
     double viscous_rate, viscous_rp;    // its viscous law's rate and r_p (melt_viscosity())
     void read_reference_size(int index);
     void read_damping(int index);

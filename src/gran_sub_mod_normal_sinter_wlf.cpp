@@ -95,6 +95,7 @@ void GranSubModNormalSinterWLF::mix_coeffs(double *icoeffs, double *jcoeffs)
 
 void GranSubModNormalSinterWLF::init()
 {
+  GranSubModNormalSinter::init();
   gm->Ti = gm->Tj = NO_TEMPERATURE;
 }
 
