@@ -343,7 +343,8 @@ def compare(rows, ref_path):
             old = ref[r["quantity"]]
             ratio = r["value"] / old if old else float("nan")
             print(f"  {r['quantity']:<58} {r['value']:>11.4g} {old:>11.4g} {ratio:>7.3f}")
-    missing = [q for q in ref if q not in {r["quantity"] for r in rows}]
+    measured = {r["quantity"] for r in rows}
+    missing = [q for q in ref if q not in measured]
     if missing:
         print(f"  not measured today: {len(missing)} of the reference's figures")
 

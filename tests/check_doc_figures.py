@@ -300,11 +300,14 @@ def conv_worst(dt, col):
                for r in table(conv_dt(dt)) if float(r["t_s"]) > 0 and float(r["t_s"]) in ref)
 
 
+def warned_tc(rel, law):
+    """the collision time that the time-step WARNING of normal model LAW names in a log"""
+    return logged(rel, rf"too large for {law} normal model: collision time at stiffness \S+ is (\S+)")
+
+
 def conv_tc():
     """the collision time at kcrit of the lightest pair, from the time-step WARNING"""
-    with open(path("examples/layer/log.22Dec26.layer_n1_dt5e-4.g++.2")) as f:
-        return float(re.search(r"too large for sinter normal model: collision time at stiffness \S+ is (\S+)",
-                               f.read()).group(1))
+    return warned_tc("examples/layer/log.22Dec26.layer_n1_dt5e-4.g++.2", "sinter")
 
 
 def conv_lost():
@@ -318,8 +321,7 @@ def conv_lost():
 
 
 def conv_stop(dt, pattern):
-    with open(path(f"examples/layer/log.22Dec26.layer_n1_dt{dt}.g++.2")) as f:
-        return re.search(pattern, f.read()).group(1)
+    return logged(f"examples/layer/log.22Dec26.layer_n1_dt{dt}.g++.2", pattern)
 
 def lag(rel, t):
     """how far the mean neck of a layer run lies behind Frenkel at t (%)"""
@@ -1841,9 +1843,8 @@ claims(
     ("Every quenched figure moves by less than [[0.4]] %",
      lambda: math.ceil(10 * max(abs(heat_dt_change(T, h, c)) for T in (100, 110) for h in (20, 60, 180)
                                 for c in HEAT_DT_COLS)) / 10),
-    ("than 10 steps\" ([[4.7]] at kcrit)", lambda: float(re.search(
-        r"too large for sinter/wlf normal model: collision time at stiffness \S+ is (\S+)",
-        open(path("examples/heating/log.22Dec26.heating_T100_dt5e-4.g++.1")).read()).group(1)) / 5e-4),
+    ("than 10 steps\" ([[4.7]] at kcrit)",
+     lambda: warned_tc("examples/heating/log.22Dec26.heating_T100_dt5e-4.g++.1", "sinter/wlf") / 5e-4),
 )
 
 # the size series at other time steps (examples/size/README.md, Convergence)
@@ -2209,20 +2210,18 @@ def f4f_broken(key):
     return 100 * (1 - f4f(key, "bonded_after") / f4f(key, "bonded_before"))
 
 
+def f4f_healing(log, group):
+    """the healing line of a film's test log (healing.txt: log.FILM:LINE): group 1 tau_rep,
+    group 2 the largest healed fraction"""
+    return logged(F4F + "healing.txt", rf"^log\.{log}:" + HEAL[1:], group)
+
+
 def f4f_healed(log):
-    with open(path(F4F + "healing.txt")) as f:
-        for line in f:
-            if line.startswith(f"log.{log}:"):
-                return float(line.split()[-1])
-    raise LookupError(f"{F4F}healing.txt: no line for log.{log}")
+    return f4f_healing(log, 2)
 
 
 def f4f_tau_rep(log):
-    with open(path(F4F + "healing.txt")) as f:
-        for line in f:
-            if line.startswith(f"log.{log}:"):
-                return float(re.search(r"tau_rep (\S+) s", line).group(1))
-    raise LookupError(f"{F4F}healing.txt: no line for log.{log}")
+    return f4f_healing(log, 1)
 
 
 def f4f_stage(pattern, which=0):
