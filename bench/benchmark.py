@@ -40,7 +40,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
-DT = 2.0e-4                      # examples/layer/in.sinter's time step
+with open(os.path.join(TOP, "examples", "layer", "in.sinter")) as _f:    # its default time step
+    DT = float(re.search(r"^variable\s+dt\s+index\s+(\S+)", _f.read(), re.M).group(1))
 SINTER_STEPS = round(180.0 / DT)  # the layer example: 180 s of sintering
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")

@@ -168,7 +168,9 @@ namespace Granular_NS {
     double dt_limit, meff_limit;    // meff_limit holds for dt = dt_limit (-1: not set yet)
     void set_meff_limit();
     void warn_timestep(double k);
-    static constexpr double STEPS_PER_COLLISION = 10.0;
+    // the layer example stays within 0.3 % of its fine-step run at 4.7 steps per collision
+    // at kcrit and runs away at 2.9 (examples/layer/README.md, Convergence)
+    static constexpr double STEPS_PER_COLLISION = 4.0;
     void check_growth();
     // fix sinter/grow's volume rule: its per-atom local solid fraction V0 / V_cell
     // (owned and ghost atoms, -1 outside its group; nullptr: no rule), looked up once

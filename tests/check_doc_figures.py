@@ -782,8 +782,9 @@ rows(L, *[viscous_row(label, run, t) for label, run in VRUNS.items() for t in (2
 claims(
     L,
     ("about [[35]] N s/m for sliding at the 180 s neck", lambda: neck_dashpot(180)),
-    ("An explicit dashpot that large needs c Δt/m ≪ 1 and is [[14]] here",
-     lambda: neck_dashpot(180) * 2e-4 / MASS),
+    ("An explicit dashpot that large needs c Δt/m ≪ 1 and is [[14]] at dt = 2e-4 s ([[35]] at the\n"
+     "  default 5e-4 s)", lambda: neck_dashpot(180) * 2e-4 / MASS,
+     lambda: neck_dashpot(180) * sinter_default("dt") / MASS),
     ("Its relaxation times are about [[1.2]] s (sliding)", lambda: neck_dashpot(180) / 28.57),
     ("and [[12]] s (rolling)", lambda: 2.35619449 * 2.19e-7 * 666.0 / (math.pi * 1.5e-6 ** 2)
      / (4 / 3 * 4.377e6 / (2 * (1 - 0.25)))),
@@ -1905,10 +1906,15 @@ def vr_check():
     return vrc("FixSinterGrow::check_volume") / vrc("checks")
 
 
-def volume_every():
-    """the layer example's steps between the volume rule's checks (in.sinter's default)"""
+def sinter_default(name):
+    """a variable's default in the layer example's in.sinter"""
     text = open(path("examples/layer/in.sinter")).read()
-    return int(re.search(r"^variable\s+volume_every\s+index\s+(\d+)", text, re.M).group(1))
+    return float(re.search(rf"^variable\s+{name}\s+index\s+(\S+)", text, re.M).group(1))
+
+
+def volume_every():
+    """the layer example's steps between the volume rule's checks (in.sinter's defaults)"""
+    return round(sinter_default("volume_every") / sinter_default("dt"))
 
 
 def vr_step():
@@ -1918,9 +1924,10 @@ def vr_step():
 claims(
     "bench/README.md",
     ("A check (the\nradical Voronoi cells of voro++ for every particle) counts [[265.7]] M instructions, what\n"
-     "[[14.7]] of its steps count ([[18.1]] M each); at the layer example's interval of [[2500]] steps it\n"
-     "adds [[0.59]] % to a step",
-     lambda: vr_check() / 1e6, lambda: vr_check() / vr_step(), lambda: vr_step() / 1e6, lambda: volume_every(),
+     "[[14.7]] of its steps count ([[18.1]] M each); at the layer example's interval of [[0.5]] s ([[1000]] steps)\n"
+     "it adds [[1.47]] % to a step",
+     lambda: vr_check() / 1e6, lambda: vr_check() / vr_step(), lambda: vr_step() / 1e6,
+     lambda: sinter_default("volume_every"), lambda: volume_every(),
      lambda: 100 * vr_check() / (volume_every() * vr_step())),
     ("the fix's radii [[58.0]] % (the Newton solve of each radius alone [[52.3]] %), Pair [[34.6]] %.",
      lambda: 100 * vrc("FixSinterGrow::pre_force") / vrc("Verlet::run"),

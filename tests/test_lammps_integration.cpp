@@ -135,20 +135,21 @@ void expect_timestep_warnings(LAMMPS_NS::LAMMPS *lmp, const std::string &law,
   }
 }
 
-// m_eff = 2.09 kg, kcrit = 1e4 N/m: t_c = 0.045 s; dt = 0.01 gives 4.5 steps. A small
-// enough time step is quiet; a new too large one warns again
+// m_eff = 2.09 kg, kcrit = 1e4 N/m: t_c = 0.0454 s; dt = 0.012 gives 3.8 steps, fewer than
+// the 4 that warn, 0.011 gives 4.1. A small enough time step is quiet; a new too large
+// one warns again
 TEST(ErrorsMore, TimestepWarning)
 {
   auto *lmp = open_lammps();
   cmds(lmp, two_atoms());
   cmd(lmp, "pair_coeff * * sinter " + GOOD + REST);
   cmd(lmp, "fix 1 all nve/sphere");
-  expect_timestep_warnings(lmp, "sinter", {{"0.01", true}, {"1e-3", false}, {"0.02", true}});
+  expect_timestep_warnings(lmp, "sinter", {{"0.012", true}, {"0.011", false}, {"1e-3", false}, {"0.02", true}});
   delete lmp;
 }
 
 // sinter/glass checks the time step against its own stiffness 2 E* a, which grows with
-// the neck: m_eff = 2.09, a = 0.032 (delta = 0.001), E* = 1709: 2 E* a = 108, t_c = 0.44
+// the neck: m_eff = 2.09, a = 0.032 (delta = 0.001), E* = 1709: 2 E* a = 108, t_c = 0.44 (4 steps: dt = 0.11)
 TEST(ErrorsMore, GlassTimestepWarning)
 {
   auto *lmp = open_lammps();
@@ -158,7 +159,7 @@ TEST(ErrorsMore, GlassTimestepWarning)
   cmd(lmp, "timestep 1e-4");
   cmd(lmp, "run 10 post no");
   cmd(lmp, "pair_coeff * * sinter/glass 3000 0.5 0.35 40 100 1 0" + REST);
-  expect_timestep_warnings(lmp, "sinter/glass", {{"0.1", true}, {"1e-4", false}, {"0.12", true}});
+  expect_timestep_warnings(lmp, "sinter/glass", {{"0.12", true}, {"0.1", false}, {"1e-4", false}, {"0.15", true}});
   delete lmp;
 }
 

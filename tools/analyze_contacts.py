@@ -17,7 +17,7 @@ normal force + f_a; the sintering rate is proportional to it):
   full      delta_p at the fully sintered limit phi r_p
   wall      sphere-wall contacts (as mirror pairs: delta_p = 2 delta_p,wall, r_p = r)
 
-usage: analyze_contacts.py NAME [--tau-s 666] [--fa 2.19e-7] [--kc 50] [--phi 0.2] [--dt 2e-4]
+usage: analyze_contacts.py NAME [--tau-s 666] [--fa 2.19e-7] [--kc 50] [--phi 0.2] [--dt DT]
 
 With --controls, a table of several runs on the same packing (the layer's
 controls, examples/layer/README.md): for each run and each of --times, from
@@ -61,6 +61,24 @@ def snapshots(path):
             yield step, cols, rows.reshape(n, len(cols))
 
 
+def dump_times(path, dt):
+    """{step: simulated time} of a LAMMPS text dump: its ITEM: TIME (dump_modify time yes,
+    as examples/layer/in.sinter writes), else step * dt"""
+    times = {}
+    with open(path) as f:
+        t = None
+        for line in f:
+            if line.startswith("ITEM: TIME") and not line.startswith("ITEM: TIMESTEP"):
+                t = float(f.readline())
+            elif line.startswith("ITEM: TIMESTEP"):
+                step = int(f.readline())
+                if t is None and dt is None:
+                    sys.exit(f"analyze_contacts.py: {path} has no ITEM: TIME: give the run's --dt")
+                times[step] = t if t is not None else step * dt
+                t = None
+    return times
+
+
 def pair_radii(ids, radii, i1, i2):
     """radii of the two atoms of each contact, from a dump's id and radius columns"""
     radius = dict(zip(ids.astype(int), radii))
@@ -91,6 +109,7 @@ def nonaffine_displacements(name, dt):
     in-plane coordinates (x - xlo) L / L0 and whose thickness 2 <z> scales the height
     above the base wall (z h / h0); in-plane by minimum image"""
     bounds = box_bounds(name + ".dump")
+    times = dump_times(name + ".dump", dt)
     first, out = None, {}
     for step, cols, rows in snapshots(name + ".dump"):
         order = np.argsort(rows[:, cols.index("id")])
@@ -106,7 +125,7 @@ def nonaffine_displacements(name, dt):
                                   r0[:, 2] * thick / thick0])
         d = r - affine
         d[:, :2] -= width * np.round(d[:, :2] / width)
-        out[round(step * dt, 6)] = float(np.linalg.norm(d, axis=1).mean() / radius)
+        out[round(times[step], 6)] = float(np.linalg.norm(d, axis=1).mean() / radius)
     return out
 
 
@@ -115,6 +134,7 @@ def contact_states(name, dt, fa):
     layer thickness 2 <z>, box width)} of every dumped time"""
     atoms = {s: (c, r) for s, c, r in snapshots(name + ".dump")}
     widths = box_widths(name + ".dump")
+    times = dump_times(name + ".dump", dt)
     states = {}
     for step, cols, rows in snapshots(name + ".contacts"):
         c = {col: rows[:, k] for k, col in enumerate(cols)}
@@ -124,7 +144,7 @@ def contact_states(name, dt, fa):
         thickness = 2 * arows[:, acols.index("z")].mean()
         rp = 2 * r1 * r2 / (r1 + r2)
         keys = list(zip(np.minimum(i1, i2).tolist(), np.maximum(i1, i2).tolist()))
-        states[round(step * dt, 6)] = (keys, (c["c_pl[2]"] + fa) / fa, c["c_pl[4]"] / rp,
+        states[round(times[step], 6)] = (keys, (c["c_pl[2]"] + fa) / fa, c["c_pl[4]"] / rp,
                                        c["c_pl[3]"] / rp, thickness, widths[step])
     return states
 
@@ -191,7 +211,7 @@ def main(argv=None):
     ap.add_argument("--fa", type=float, default=2.19e-7)
     ap.add_argument("--kc", type=float, default=50.0)
     ap.add_argument("--phi", type=float, default=0.2)
-    ap.add_argument("--dt", type=float, default=2e-4)
+    ap.add_argument("--dt", type=float, help="the run's time step, for dumps without ITEM: TIME")
     a = ap.parse_args(argv)
     if a.controls:
         controls_table(a.name, [float(t) for t in a.times.split(",")], a.tau_s, a.fa, a.dt,
@@ -202,10 +222,11 @@ def main(argv=None):
     a.name = a.name[0]
 
     atoms = {s: (c, r) for s, c, r in snapshots(a.name + ".dump")}
+    times = dump_times(a.name + ".dump", a.dt)
     first = None
     print(f"{'t (s)':>6} {'group':>9} {'count':>6} {'dp/rp / (t/tau_s)':>18} {'f_ep/f_a':>9}")
     for step, cols, rows in snapshots(a.name + ".contacts"):
-        t = step * a.dt
+        t = times[step]
         c = {name: rows[:, k] for k, name in enumerate(cols)}
         i1, i2 = c["c_pid[1]"].astype(int), c["c_pid[2]"].astype(int)
         acols, arows = atoms[step]

@@ -210,6 +210,31 @@ class TipContactsTest(unittest.TestCase):
             self.assertTrue(math.isnan(indentation_sites.tip_contacts(os.path.join(d, "none"))))
 
 
+class DumpTimesTest(unittest.TestCase):
+    """analyze_contacts.py takes a dump's times from its ITEM: TIME, else from --dt."""
+
+    def write_dump(self, path, with_time):
+        with open(path, "w") as f:
+            for step, t in ((0, 0.0), (40000, 20.0)):
+                if with_time:
+                    f.write(f"ITEM: TIME\n{t:.17g}\n")
+                f.write(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n1\n"
+                        "ITEM: BOX BOUNDS pp pp fm\n0 1\n0 1\n0 1\nITEM: ATOMS id x\n1 0.5\n")
+
+    def test_time_of_the_dump_else_of_the_step(self):
+        import tempfile
+        import analyze_contacts
+        with tempfile.TemporaryDirectory() as d:
+            p = os.path.join(d, "a.dump")
+            self.write_dump(p, True)
+            self.assertEqual(analyze_contacts.dump_times(p, 1.0), {0: 0.0, 40000: 20.0})
+            self.assertEqual(analyze_contacts.box_widths(p), {0: 1.0, 40000: 1.0})
+            self.write_dump(p, False)
+            self.assertEqual(analyze_contacts.dump_times(p, 2e-4), {0: 0.0, 40000: 8.0})
+            with self.assertRaises(SystemExit):
+                analyze_contacts.dump_times(p, None)
+
+
 class WLFTest(unittest.TestCase):
     """the shift of sinter/wlf and the heating protocol of examples/heating"""
 

@@ -115,7 +115,9 @@ layer=$(cd "$layer" && pwd)    # the runs below change folder
 case $lmp in */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac   # the scripts change folder
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 run() { if [ "$np" -gt 1 ]; then mpirun -np "$np" "$lmp" "$@"; else "$lmp" "$@"; fi; }
-dt=2.0e-4   # the sintering run's time step (examples/layer/in.sinter); restart files are NAME_<step>
+# the films' sintering step: that of the series' reference films (README.md, "Time step"),
+# not in.sinter's default 5e-4 s; restart files are NAME_<step>
+dt=2.0e-4
 step() { awk -v t="$1" -v dt="$dt" 'BEGIN {printf "%d", t / dt + 0.5}'; }
 # the state after t s of sintering; t = 0: the deposited layer (examples/layer, seed 4271)
 state() { if [ "$1" = 0 ]; then echo "$layer/layer_${natoms}_4271$ptag.restart"; else echo "$layer/ts${ptag}_$(step "$1").restart"; fi; }
@@ -181,7 +183,7 @@ if [ ! -f "$(state "$tmax")" ] || [ ! -f "$(state 0)" ]; then
   echo "[indentation] sintering the layer for $tmax s (restart files every $every s) in $layer"
   only=(); [ "$tmax" = 0 ] && only=(--deposit-only)
   bash "$top/examples/layer/run.sh" --lmp "$lmp" --out "$layer" --np "$np" --natoms "$natoms" --L "$L" \
-    --n 1 --model "$model" --setup substrate --t-end "$tmax" --name "ts$ptag" --press "$press" "${only[@]}" -- -var restart_every "$every" \
+    --n 1 --model "$model" --setup substrate --t-end "$tmax" --dt "$dt" --name "ts$ptag" --press "$press" "${only[@]}" -- -var restart_every "$every" \
     -var dump_every "$tmax" "$@"
 fi
 

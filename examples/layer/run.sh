@@ -23,7 +23,7 @@
 #   --natoms N, --L L, --seed S   packing size, box edge (m), seed (default 2178, 60e-6, 4271)
 #   --tc-scale S     collision time / 5 ms, for deposition and sintering (default 1);
 #                    the time steps scale with it
-#   --dt DT          time step of the sintering run (default 2e-4 x tc-scale)
+#   --dt DT          time step of the sintering run (default 5e-4 x tc-scale)
 #   --setup S        the layer during sintering (README.md, "The controls"):
 #                      free         box follows the in-plane stress to zero, frictionless
 #                                   (default: the paper's Figure 5)
@@ -111,7 +111,7 @@ run() { if [ "$np" -gt 1 ]; then mpirun -np "$np" "$lmp" "$@"; else "$lmp" "$@";
 mkdir -p "$out"
 cd "$out"
 dt_dep=$(awk -v s="$tc" 'BEGIN {print 1.5e-4 * s}')
-dt=${dt_set:-$(awk -v s="$tc" 'BEGIN {print 2.0e-4 * s}')}
+dt=${dt_set:-$(awk -v s="$tc" 'BEGIN {print 5.0e-4 * s}')}
 tag=${natoms}_${seed}
 [ "$tc" = "1.0" ] || tag=${tag}_tc$tc
 [ "$press" = 0 ] || tag=${tag}_press$press
