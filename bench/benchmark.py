@@ -19,14 +19,17 @@ One invocation measures, on the machine it runs on:
    atom-step on 2 ranks for 2178, 8712 and 34848 particles (the packing repeated
    in x and y, bench/in.replicate);
 4. time to solution: the layer example's 180 s of sintering on 2 ranks,
-   extrapolated from 2. (--full runs it).
+   extrapolated from 2. (--full runs it, held and free); the example as run.sh runs
+   it (free, its default time step) and, with --instructions, its instructions per
+   simulated second on 1 rank; --before LMP runs the same with an earlier build at
+   its time step (--before-dt), interleaved, for the ratios. --solution runs only 4.
 It prints a table and writes OUT/bench.csv. Timings on a shared machine are
 noisy, and the noise only adds time: 1. and 2. are repeated, interleaved, and
 the fastest run of each kind counts; the median of the ratios of runs of the
 same repetition is printed as well.
 
 usage: benchmark.py [--lmp build/lmp] [--out bench/out] [--quick] [--full] [--repeat 5] [--instructions]
-                    [--compare REF.csv]
+                    [--solution] [--before LMP] [--before-dt 2e-4] [--compare REF.csv]
 """
 import argparse
 import csv
@@ -43,6 +46,8 @@ TOP = os.path.dirname(HERE)
 with open(os.path.join(TOP, "examples", "layer", "in.sinter")) as _f:    # its default time step
     DT = float(re.search(r"^variable\s+dt\s+index\s+(\S+)", _f.read(), re.M).group(1))
 SINTER_STEPS = round(180.0 / DT)  # the layer example: 180 s of sintering
+BENCH_DT = 2.0e-4   # the step of 2. and 3. (per-step figures, comparable with bench/reference)
+EXAMPLE_T = {False: 180.0, True: 9.0}  # the example's sintering time in 4. (--quick: a smoke test)
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
 
@@ -106,9 +111,18 @@ def main(argv=None):
     ap.add_argument("--instructions", action="store_true",
                     help="also count instructions with valgrind's callgrind (noise-free): those of 1., "
                          "and those per simulated second of the layer example on 1 rank")
+    ap.add_argument("--solution", action="store_true",
+                    help="only 4. as the user meets it: the layer example's default run (with --instructions "
+                         "its count), not 1.-3.")
+    ap.add_argument("--before", metavar="LMP",
+                    help="4. also with this LAMMPS binary (an earlier build) at --before-dt, interleaved")
+    ap.add_argument("--before-dt", type=float, default=2e-4,
+                    help="the time step of the --before runs (s; default 2e-4, the references' step)")
     ap.add_argument("--compare", metavar="REF",
                     help="print today's figures beside those of a reference bench.csv (and their ratio)")
     a = ap.parse_args(argv)
+    if a.before and not (a.full or a.solution or a.instructions):
+        ap.error("--before compares the layer example's runs: give --full, --solution or --instructions")
     lmp = os.path.abspath(a.lmp)
     out = os.path.abspath(a.out)
     os.makedirs(out, exist_ok=True)
@@ -129,6 +143,11 @@ def main(argv=None):
             print("depositing the 2178-particle layer (examples/layer/in.deposit, 2 ranks) ...", flush=True)
             lammps(lmp, 2, os.path.join(TOP, "examples", "layer", "in.deposit"), "log.deposit",
                    dict(potentials=pot, natoms=2178, L=60e-6, seed=4271, restart=base, dt=1.5e-4), out)
+    if a.solution:
+        print(f"4. time to solution, the layer example as run.sh runs it ({EXAMPLE_T[a.quick]:g} s of sintering, 2 ranks)")
+        example_solution(a, lmp, out, dict(potentials=pot, restart=base, t_end=EXAMPLE_T[a.quick]), record)
+        return write_rows(a, out, rows)
+
     packs = {2178: base}
     for m, (mx, my) in {4356: (2, 1), 8712: (2, 2), 34848: (4, 4)}.items():
         packs[m] = os.path.join(out, f"layer_{m}.restart")
@@ -209,19 +228,19 @@ def main(argv=None):
 
     in_sinter = os.path.join(TOP, "examples", "layer", "in.sinter")
 
-    def sinter_vars(natoms, steps, name):
+    def sinter_vars(natoms, steps, name, dt=BENCH_DT):
         """in.sinter for a number of steps, output only at the start and the end; the film
         held by its substrate (fixed box, friction), the set-up of bench/reference"""
-        t_end = steps * DT
+        t_end = steps * dt
         return dict(potentials=pot, restart=packs[natoms], t_end=t_end, every=t_end, dump_every=t_end,
-                    name=name, lateral="fixed", friction="yes")
+                    name=name, lateral="fixed", friction="yes", dt=dt)
 
-    def sinter_run(natoms, np, steps, repeat=1):
+    def sinter_run(natoms, np, steps, repeat=1, dt=BENCH_DT):
         """the fastest of repeat runs of examples/layer/in.sinter"""
         best = None
         for _ in range(repeat):
             r = lammps(lmp, np, in_sinter, f"log.sinter_{natoms}_{np}",
-                       sinter_vars(natoms, steps, f"bench_{natoms}_{np}"), out)
+                       sinter_vars(natoms, steps, f"bench_{natoms}_{np}", dt), out)
             best = r if best is None or r["loop"] < best["loop"] else best
         return best
 
@@ -293,30 +312,65 @@ def main(argv=None):
     est = SINTER_STEPS * 2178 / rate2
     record("solution", "estimated from 2. (2 ranks)", est, "s", f"{SINTER_STEPS} steps")
     if a.full:
-        r = sinter_run(2178, 2, SINTER_STEPS)
+        r = sinter_run(2178, 2, SINTER_STEPS, dt=DT)
         record("solution", "measured loop time (2 ranks)", r["loop"], "s", f"{SINTER_STEPS} steps")
-        # the example as run.sh runs it: the free layer (box following the stress)
-        r = lammps(lmp, 2, in_sinter, "log.sinter_default_2",
-                   dict(potentials=pot, restart=base, name="bench_default"), out)
-        record("solution", "measured loop time, the example's default set-up (2 ranks)", r["loop"], "s",
-               f"{r['steps']} steps, free layer")
+    example_solution(a, lmp, out, dict(potentials=pot, restart=base, t_end=EXAMPLE_T[a.quick]), record)
+    return write_rows(a, out, rows)
 
+
+def example_solution(a, lmp, out, base_vars, record):
+    """4. as the user meets it: the layer example's default run (in.sinter, free set-up,
+    180 s) on 2 ranks (--full, --solution), its instructions per simulated second on 1
+    rank (--instructions); with --before, the same with an earlier build at its time
+    step, interleaved: after, before, after, ... (--solution: --repeat times, the fastest
+    of each counts)"""
+    in_sinter = os.path.join(TOP, "examples", "layer", "in.sinter")
+    builds = [("", lmp, {})]
+    if a.before:
+        builds.append((" before", os.path.abspath(a.before), dict(dt=a.before_dt)))
+    if a.full or a.solution:
+        order = [b for _ in range(a.repeat if a.solution else 1) for b in builds]
+        if a.before:
+            order.append(builds[0])    # every run of the earlier build between two of this one
+        loops = {label: [] for label, _, _ in builds}
+        for label, binary, dt in order:
+            name = f"example{label.strip()}_{len(loops[label])}"
+            loops[label].append(lammps(binary, 2, in_sinter, f"log.{name}", dict(base_vars, name=name, **dt), out))
+        best = {label: min(runs, key=lambda r: r["loop"]) for label, runs in loops.items()}
+        for label, r in best.items():
+            record("solution", f"measured loop time, the example's default set-up (2 ranks){label}",
+                   r["loop"], "s", f"{r['steps']} steps, free layer, fastest of {len(loops[label])}")
+        if a.before:
+            after, before = best[""], best[" before"]
+            record("solution", "the example's loop time / before (2 ranks)", after["loop"] / before["loop"], "",
+                   "goal <= 0.4")
+            record("solution", "the example's time per step / before (2 ranks)",
+                   after["loop"] / after["steps"] / (before["loop"] / before["steps"]), "",
+                   f"{after['steps']} and {before['steps']} steps")
     if a.instructions:
-        # the layer example's default (free) set-up, counted inside the run loop only
-        # (Verlet::run), per simulated second: 0.4 s of sintering on 1 rank
+        # counted inside the run loop only (Verlet::run), per simulated second: 0.4 s of
+        # sintering on 1 rank
         t_sim = 0.4
-        cg = os.path.join(out, "callgrind.layer")
-        cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
-               "--toggle-collect=LAMMPS_NS::Verlet::run(int)"] + \
-            lammps_cmd(lmp, 1, in_sinter, "log.callgrind_layer",
-                       dict(potentials=pot, restart=base, t_end=t_sim, name="bench_callgrind"))
-        subprocess.run(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-        tot = subprocess.run(["callgrind_annotate", cg], stdout=subprocess.PIPE, text=True).stdout
-        ir = int(re.search(r"([\d,]+) \(100.0%\)\s+PROGRAM TOTALS", tot).group(1).replace(",", ""))
-        steps = parse_log(os.path.join(out, "log.callgrind_layer"))["steps"]
-        record("solution", "instructions per simulated second, layer example, 1 rank", ir / t_sim, "1/s",
-               f"callgrind in Verlet::run, {steps} steps of the default set-up")
+        ir = {}
+        for label, binary, dt in builds:
+            name = f"callgrind_layer{label.strip()}"
+            cg = os.path.join(out, name)
+            cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
+                   "--toggle-collect=LAMMPS_NS::Verlet::run(int)"] + \
+                lammps_cmd(binary, 1, in_sinter, f"log.{name}", dict(base_vars, t_end=t_sim, name=name, **dt))
+            subprocess.run(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+            tot = subprocess.run(["callgrind_annotate", cg], stdout=subprocess.PIPE, text=True).stdout
+            ir[label] = int(re.search(r"([\d,]+) \(100.0%\)\s+PROGRAM TOTALS", tot).group(1).replace(",", ""))
+            steps = parse_log(os.path.join(out, f"log.{name}"))["steps"]
+            record("solution", f"instructions per simulated second, layer example, 1 rank{label}",
+                   ir[label] / t_sim, "1/s", f"callgrind in Verlet::run, {steps} steps of the default set-up")
+        if a.before:
+            record("solution", "instructions per simulated second / before", ir[""] / ir[" before"], "",
+                   "deterministic; goal <= 0.4")
 
+
+def write_rows(a, out, rows):
+    """check the figures, write OUT/bench.csv, compare with --compare's"""
     bad = [r["quantity"] for r in rows if not (r["value"] > 0.0 and r["value"] < float("inf"))]
     if bad:
         sys.exit(f"ERROR: benchmark figures that are not positive and finite: {bad}")

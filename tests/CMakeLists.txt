@@ -116,6 +116,11 @@ add_test(NAME bench_smoke
   COMMAND ${SINTER_PYTHON} ${PROJECT_SOURCE_DIR}/bench/benchmark.py --lmp $<TARGET_FILE:lmp>
     --quick --repeat 1 --out ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke)
 set_tests_properties(bench_smoke PROPERTIES PROCESSORS 2)
+# the time to solution as the user meets it, against an earlier build (here the same one)
+add_test(NAME bench_solution_smoke
+  COMMAND ${SINTER_PYTHON} ${PROJECT_SOURCE_DIR}/bench/benchmark.py --lmp $<TARGET_FILE:lmp>
+    --quick --repeat 1 --solution --before $<TARGET_FILE:lmp> --out ${CMAKE_CURRENT_BINARY_DIR}/bench_solution_smoke)
+set_tests_properties(bench_solution_smoke PROPERTIES PROCESSORS 2)
 
 # the thermo lines of a run.sh (with the remaining time) reach a pipe, a file and a
 # terminal while LAMMPS runs: a shortened layer run (300 particles, 12 s, a thermo

@@ -245,7 +245,9 @@ S500H = LAYER + "layer500_tau66_held_volume.csv"
 S500HC = LAYER + "layer500_tau66_held_caps_alone.csv"
 S500H_CELLS = LAYER + "layer500_tau66_held_volume_volume.csv"
 LOG_VISC = "examples/layer/log.17Dec26.layer_n1_viscous.g++.2"
-LOG_N1 = "examples/layer/log.15Dec26.layer_n1.g++.2"
+LOG_N1 = "examples/layer/log.15Dec26.layer_n1.g++.2"    # the reference, dt = 2e-4 s
+LOG_DEF = "examples/layer/log.22Dec26.layer_n1.g++.2"   # the default, dt = 5e-4 s
+CONV5 = LAYER + "conv_dt5e-4.csv"                        # its CSV
 LOG_COMB = "examples/layer/log.15Dec26.layer_combined.g++.2"
 LOG_GROW = "examples/layer/log.15Dec26.layer_combined_growth.g++.2"
 LOG_TWO = "examples/two-particle/log.15Dec26.two-particle.n1.g++.1"
@@ -265,7 +267,7 @@ BENCH_C = "bench/reference/bench_15Dec26_combined.csv"
 # the layer runs with a log: its thermo lines (every 10 s) give the times the CSV
 # (every 3 s) does not sample
 # (these logs' v_solid is the sphere-volume fraction: whole spheres over lx ly h)
-RUN_LOG = {N1: LOG_N1, COMB: LOG_COMB, GROW: LOG_GROW}
+RUN_LOG = {N1: LOG_N1, CONV5: LOG_DEF, COMB: LOG_COMB, GROW: LOG_GROW}
 LOG_COLUMNS = {"x_over_rp": "c_neck[2]", "deltap_over_rp": "c_neck[4]",
                "coordination": "c_neck[5]", "thickness_m": "v_thick",
                "sphere_volume_fraction": "v_solid", "box_width_m": "Lx",
@@ -284,6 +286,23 @@ def layer(rel, t, name):
 
 
 # the layer at larger time steps (examples/layer/README.md, Convergence)
+def conv_worst_all():
+    """the largest change (%) of the layer's state at dt = 3e-4 to 5e-4 s against 2e-4 s"""
+    return max(conv_worst(dt, c) for dt in ("3e-4", "4e-4", "5e-4")
+               for c in ("x_over_rp", "deltap_over_rp", "coordination", "thickness_m", "box_width_m"))
+
+
+def cluster_core_hours(t_sim):
+    """10^6 particles sintering t_sim s at the layer example's step, 0.35 core-us per atom-step"""
+    return 0.35e-6 * 1e6 * t_sim / sinter_default("dt") / 3600
+
+
+def steps_per_collision():
+    """the time-step WARNING's bound, from the model's header"""
+    text = open(path("src/gran_sub_mod_normal_sinter.h")).read()
+    return float(re.search(r"STEPS_PER_COLLISION = ([0-9.]+);", text).group(1))
+
+
 def conv_dt(dt):
     return LAYER + f"conv_dt{dt}.csv"
 
@@ -394,14 +413,14 @@ def rows(doc, *items):
 
 claims(
     "README.md",
-    ("The 180 s of sintering ([[900 000]] steps) take [[7.5]] minutes of loop time on 2 ranks",
-     lambda: steps(LOG_N1), lambda: minutes(loop_time(LOG_N1))),
+    ("The 180 s of sintering ([[360 000]] steps) take [[2.3]] minutes of loop time on 2 ranks",
+     lambda: steps(LOG_DEF), lambda: minutes(loop_time(LOG_DEF))),
     ("its mean neck radius is within [[3.5]] % of Frenkel's law at 20 s and [[4.7]] % at 60 s",
-     lambda: lag(N1, 20), lambda: lag(N1, 60)),
+     lambda: lag(CONV5, 20), lambda: lag(CONV5, 60)),
     ("| `bash examples/two-particle/run.sh` | [[2.0]] s (n = 1) and [[2.6]] s (growth) per run",
      lambda: loop_time(LOG_TWO), lambda: loop_time(LOG_POKLUDA)),
-    ("| `bash examples/layer/run.sh` | [[7.5]] min |", lambda: minutes(loop_time(LOG_N1))),
-    ("| `bash examples/layer/run.sh --model combined` (`combined-growth`) | [[8.8]] min ([[12.8]] min) |",
+    ("| `bash examples/layer/run.sh` | [[2.3]] min |", lambda: minutes(loop_time(LOG_DEF))),
+    ("| `bash examples/layer/run.sh --model combined` (`combined-growth`) | [[8.8]] min ([[12.8]] min) at dt = 2e-4 s |",
      lambda: minutes(loop_time(LOG_COMB)), lambda: minutes(loop_time(LOG_GROW))),
     ("| `bash examples/indentation/run.sh` | [[1.5]] min per indentation",
      lambda: minutes(loop_time(LOG_INDENT))),
@@ -428,8 +447,13 @@ claims(
 
 claims(
     "doc/Howto_sinter.rst",
-    ("``examples/layer`` uses 0.3 µm: [[86]] neighbor-list builds in its [[900 000]] steps.",
-     lambda: log_count(LOG_N1, "Neighbor list builds"), lambda: steps(LOG_N1)),
+    ("``examples/layer`` uses 0.3 µm: [[87]] neighbor-list builds in its [[360 000]] steps.",
+     lambda: log_count(LOG_DEF, "Neighbor list builds"), lambda: steps(LOG_DEF)),
+    ("warns once when a contact has fewer than [[4]]\n  steps per collision", lambda: steps_per_collision()),
+    ("example's evidence: at [[4.7]] steps per collision at *kcrit* its neck radii,\n  overlaps and coordination "
+     "stay within [[0.3]] % of a run with [[2.5]] times\n  more steps, at [[2.9]] the layer runs away",
+     lambda: conv_tc() / 5e-4, lambda: conv_worst_all(), lambda: 5e-4 / 2e-4, lambda: conv_tc() / 8e-4),
+    ("``examples/layer`` runs at [[4.7]] steps.", lambda: conv_tc() / sinter_default("dt")),
 )
 
 
@@ -499,8 +523,14 @@ claims(
      *[(lambda m=m: bench_median(BC, SP.format(m))) for m in ("combined", "grow", "sinter")]),
     ("the layer example took [[768]] s against [[531]] s of loop time with and without it",
      lambda: loop_time(LOG_GROW), lambda: loop_time(LOG_COMB)),
-    ("[[86]] neighbour-list builds in the [[900 000]] steps of the layer example",
-     lambda: log_count(LOG_N1, "Neighbor list builds"), lambda: steps(LOG_N1)),
+    ("sintering ([[360 000]] steps at dt = [[0.5]] ms) cost about [[35]] core-hours:\n  - [[0.64]] h on 64 cores at 85 %"
+     " efficiency, with [[15 625]] particles per core;\n  - 1000 s of sintering is about [[194]] core-hours, [[1.8]] h on "
+     "128 cores.", lambda: 180 / sinter_default("dt"), lambda: sinter_default("dt") * 1e3,
+     lambda: cluster_core_hours(180), lambda: cluster_core_hours(180) / (64 * 0.85), lambda: 1e6 / 64,
+     lambda: cluster_core_hours(1000), lambda: cluster_core_hours(1000) / (128 * 0.85)),
+    ("(4.7 steps per collision in the\n  layer example; the model warns below [[4]])", lambda: steps_per_collision()),
+    ("[[87]] neighbour-list builds in the [[360 000]] steps of the layer example",
+     lambda: log_count(LOG_DEF, "Neighbor list builds"), lambda: steps(LOG_DEF)),
 )
 
 
@@ -696,16 +726,16 @@ claims(
      lambda: at(N1, 0, "thickness_m") * 1e6, lambda: at(N1, 180, "thickness_m") * 1e6,
      lambda: at(N1, 0, "sphere_volume_fraction"), lambda: at(N1, 180, "sphere_volume_fraction"),
      lambda: at(N1, 0, "coordination"), lambda: at(N1, 180, "coordination")),
-    ("- **Cost:** [[450]] s of loop time on 2 ranks (`log.15Dec26.layer_n1.g++.2`); the held film took "
-     "[[322]] s in `bench/benchmark.py --full`",
-     lambda: loop_time(LOG_N1), lambda: bench(BENCH, "measured loop time (2 ranks)")),
-    ("  - Pair takes [[317]] s: the free layer ends with [[6.9]] contacts per particle, the held film "
-     "with [[5.6]].", lambda: log_section(LOG_N1, "Pair"), lambda: at(N1, 180, "coordination"),
+    ("- **Cost:** [[141]] s of loop time on 2 ranks at the default dt = 5e-4 s ([[360 000]] steps,\n"
+     "  `log.22Dec26.layer_n1.g++.2`), against [[450]] s for the reference at 2e-4 s",
+     lambda: loop_time(LOG_DEF), lambda: steps(LOG_DEF), lambda: loop_time(LOG_N1)),
+    ("  - Pair takes [[108]] s: the free layer ends with [[6.9]] contacts per particle, the held film "
+     "with [[5.6]].", lambda: log_section(LOG_DEF, "Pair"), lambda: at(CONV5, 180, "coordination"),
      lambda: at(SUB, 180, "coordination")),
-    ("  - Modify takes [[49]] s: the barostat and the virial of every step.",
-     lambda: log_section(LOG_N1, "Modify")),
-    ("  - There are [[86]] neighbour-list builds.", lambda: log_count(LOG_N1, "Neighbor list builds")),
-    ("(`layer.png`, [[900 000]] steps, [[450]] s of loop time on 2 ranks)",
+    ("  - Modify takes [[14.0]] s: the barostat and the virial of every step.",
+     lambda: log_section(LOG_DEF, "Modify")),
+    ("  - There are [[87]] neighbour-list builds.", lambda: log_count(LOG_DEF, "Neighbor list builds")),
+    ("reference at dt = 2e-4 s ([[900 000]] steps, [[450]] s of loop time on 2 ranks)",
      lambda: steps(LOG_N1), lambda: loop_time(LOG_N1)),
     ("- It thins the layer less: [[15.3]] to [[14.5]] µm free (the width to [[58.3]] µm), and to "
      "[[14.6]] µm held.", lambda: at(N3, 0, "thickness_m") * 1e6, lambda: at(N3, 180, "thickness_m") * 1e6,
@@ -737,7 +767,7 @@ claims(
      lambda: at(GROW, 180, "thickness_m") * 1e6, lambda: at(COMB, 180, "thickness_m") * 1e6,
      lambda: at(GROW, 180, "thickness_m") / at(COMB, 180, "thickness_m"),
      lambda: 100 * (at(GROW, 180, "radius_over_a0") - 1)),
-    ("- **Cost**: the growing run took [[768]] s of loop time against [[531]] s without growth",
+    ("- **Cost**: at dt = 2e-4 s the growing run took [[768]] s of loop time against [[531]] s\n  without growth",
      lambda: loop_time(LOG_GROW), lambda: loop_time(LOG_COMB)),
     ("- **Time step halved** (2e-4 to 1e-4 s): x/r_p changes by at most **[[0.11]] %**, δ_p/r_p by [[0.15]] %.",
      lambda: largest_change(DT2, N1, "x_over_rp"), lambda: largest_change(DT2, N1, "deltap_over_rp")),
@@ -867,6 +897,7 @@ rows(
     ("| mean x/r_p |", *[(lambda t=t: layer(N1, t, "x_over_rp")) for t in (20, 60, 120, 180)]),
     ("| Frenkel sqrt(t/τ_s) |", *[(lambda t=t: frenkel(t)) for t in (20, 60, 120, 180)]),
     ("| **ratio sim / Frenkel** |", *[(lambda t=t: over_frenkel(N1, t)) for t in (20, 60, 120, 180)]),
+    ("| ratio at the default dt = 5e-4 s |", *[(lambda t=t: over_frenkel(CONV5, t)) for t in (20, 60, 120, 180)]),
     ("| film held by its substrate (d) |", *[(lambda t=t: ctl("layer_n1_substrate", t, "x_over_frenkel"))
                                              for t in (20, 60, 120, 180)]),
     ("| free: n = 3 / n = 1 |", None, None, None,
@@ -1552,6 +1583,10 @@ claims(
     ("the timing ratio was [[0.91]]--1.05, and the instruction count ratio is [[1.14]].",
      lambda: bench(BENCH, "ratio sinter / hooke (pair granular)"),
      lambda: bench(BENCH, "instructions in Pair, sinter / hooke (callgrind)")),
+    (":math:`\\Delta t > t_c / [[4]]`", lambda: steps_per_collision()),
+    ("at [[4.7]] steps per collision at *kcrit* the 180 s layer stays within [[0.3]] % of\na run at [[2.5]] times "
+     "smaller steps, at [[2.9]] it runs away", lambda: conv_tc() / 5e-4, lambda: conv_worst_all(),
+     lambda: 5e-4 / 2e-4, lambda: conv_tc() / 8e-4),
 )
 claims(
     "doc/gran_sub_mod_sinter_wlf.rst",
@@ -1806,15 +1841,14 @@ rows(
 claims(
     "examples/layer/README.md",
     ("t_min = [[2.35]] ms is the collision time at kcrit of the lightest pair", lambda: conv_tc() * 1e3),
-    ("at 2.5 times the\n  step the heating cases stay within [[0.4]] %", lambda: math.ceil(10 * max(
+    ("the model warns below [[4]] steps per collision (between the stable [[4.7]] and the unstable\n  [[2.9]])",
+     lambda: steps_per_collision(), lambda: conv_tc() / 5e-4, lambda: conv_tc() / 8e-4),
+    ("The heating cases at that step stay within [[0.4]] %", lambda: math.ceil(10 * max(
         abs(heat_dt_change(T, h, c)) for T in (100, 110) for h in (20, 60, 180) for c in HEAT_DT_COLS)) / 10),
-    ("but the size\n  series' E_red moves by [[−9]] to [[+32]] %", lambda: szc_change("steps10", 0.25, "E_red_MPa"),
-     lambda: szc_change("steps10", 2, "E_red_MPa")),
-    ("Up to dt = 5e-4 s ([[2.5]] times the default, [[4.7]] steps per collision) the layer's\n  x/r_p, δ_p/r_p, "
-     "coordination, thickness and width stay within [[0.3]] % of the default's",
+    ("Up to dt = 5e-4 s ([[2.5]] times the references' step, [[4.7]] steps per collision) the\n  layer's x/r_p, "
+     "δ_p/r_p, coordination, thickness and width stay within [[0.3]] % of the\n  run at 2e-4 s",
      lambda: 5e-4 / 2e-4, lambda: conv_tc() / 5e-4,
-     lambda: max(conv_worst(dt, c) for dt in ("3e-4", "4e-4", "5e-4")
-                 for c in ("x_over_rp", "deltap_over_rp", "coordination", "thickness_m"))),
+     lambda: conv_worst_all()),
 )
 
 # the heating cases at dt = 5e-4 s (examples/heating/README.md)
@@ -1839,12 +1873,10 @@ rows(
 )
 claims(
     "examples/heating/README.md",
-    ("series' E_red moves by [[−9]] to [[+32]] % (`examples/size/README.md`, The time step).",
-     lambda: szc_change("steps10", 0.25, "E_red_MPa"), lambda: szc_change("steps10", 2, "E_red_MPa")),
     ("Every quenched figure moves by less than [[0.4]] %",
      lambda: math.ceil(10 * max(abs(heat_dt_change(T, h, c)) for T in (100, 110) for h in (20, 60, 180)
                                 for c in HEAT_DT_COLS)) / 10),
-    ("than 10 steps\" ([[4.7]] at kcrit)",
+    ("The collision at kcrit has [[4.7]] steps at this",
      lambda: warned_tc("examples/heating/log.22Dec26.heating_T100_dt5e-4.g++.1", "sinter/wlf") / 5e-4),
 )
 
@@ -1961,10 +1993,10 @@ rows(
     ("| instructions in Pair, sinter / `gran/hooke/history` |",
      lambda: hpc("before force sinter") / hpc("force classic"),
      lambda: hpc("after force sinter") / hpc("force classic")),
-    ("| loop time, the layer example's default set-up, 20 000 steps on 2 ranks (fastest of 3, interleaved; "
+    ("| loop time, the layer example's default set-up, 20 000 steps at dt = 2e-4 s on 2 ranks (fastest of 3, interleaved; "
      "`bench/reference/hotpath_timing_22Dec26.csv`) |", lambda: hpt("before loop"), lambda: hpt("after loop"),
      lambda: hpt("after loop") / hpt("before loop"), lambda: hpt("after pair") / hpt("before pair")),
-    ("| instructions per simulated second, the layer example's default set-up, 1 rank |",
+    ("| instructions per simulated second, the layer example's default set-up at dt = 2e-4 s, 1 rank |",
      lambda: hpc("before layer per simulated second"), lambda: hpc("after layer per simulated second"),
      lambda: hpc("after layer per simulated second") / hpc("before layer per simulated second")),
 )
@@ -2170,6 +2202,7 @@ claims(
 )
 claims(
     "doc/gran_sub_mod_sinter_glass.rst",
+    ("leaves fewer than [[4]] steps per collision time", lambda: steps_per_collision()),
     ("For PS (:math:`E^*/Y = [[16.8]]`) and two equal spheres of radius *r*, :math:`p_y = 1.1 Y` up to "
      ":math:`a = [[0.17]] r`, and :math:`[[1.48]] Y` at :math:`a = 0.3 r`, :math:`[[1.82]] Y` at :math:`a = 0.5 r`.",
      lambda: ESTAR_GLASS / GLASS["psg_Y"], lambda: cavity_radius(1.1),

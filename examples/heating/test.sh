@@ -50,4 +50,15 @@ done <<'CASES'
 --limit volume|ERROR: --limit volume needs radii that grow
 --model growth --limit cap|ERROR: unknown --limit cap
 CASES
+# series.sh does not mix cases of other settings into a folder (before it runs anything)
+mkdir -p "$out/mixed"
+cp "$out/s110.csv" "$out/mixed/heating_T110.csv"
+for settings in "" "dt 5e-4 | -var dt 2e-4"; do
+  if [ -n "$settings" ]; then echo "$settings" > "$out/mixed/series_settings"; fi
+  if bash "$here/series.sh" --lmp "$lmp" --out "$out/mixed" --temperatures 110 > "$out/bad.log" 2>&1; then
+    echo "FAIL series.sh ran on a folder of other settings ($settings)"; exit 1
+  fi
+  grep "^ERROR: series.sh: .* holds cases made with other settings" "$out/bad.log" ||
+    { echo "FAIL series.sh: no ERROR for other settings"; cat "$out/bad.log"; exit 1; }
+done
 echo "ok   bad heating settings end in an ERROR"

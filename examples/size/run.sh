@@ -106,7 +106,9 @@ if [ $job = 1 ]; then
       echo "[size] r = $r um: deposited $natoms particles$how, box $L m ($(( $(date +%s) - t0 )) s)" ;;
     heat)
       T=$3 extra=(-var growth no) name=T$3
-      [ "$model" = growth ] && extra=(-var growth yes -var limit "$limit")
+      # the volume rule checked every 2500 steps (1 s at t_c / 25), as in reference/volume
+      [ "$model" = growth ] && extra=(-var growth yes -var limit "$limit"
+        -var volume_every "$("$python" -c "print(2500 * $dt)")")
       if [ "${4:-}" = nosinter ]; then extra+=(-var ps_tau1 1e30); name=T${3}_nosinter; fi
       "$lmp" -in "$top/examples/heating/in.heating" -log "log.$name" -screen none \
         -var potentials "$top/potentials" -var params "$out/params/ps_${T}C_r${r}um.lmp" \
