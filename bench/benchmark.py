@@ -22,14 +22,15 @@ One invocation measures, on the machine it runs on:
    extrapolated from 2. (--full runs it, held and free); the example as run.sh runs
    it (free, its default time step) and, with --instructions, its instructions per
    simulated second on 1 rank; --before LMP runs the same with an earlier build at
-   its time step (--before-dt), interleaved, for the ratios. --solution runs only 4.
+   its time step (--before-dt) and with its own input (--before-top, a checkout of
+   that version), interleaved, for the ratios. --solution runs only 4.
 It prints a table and writes OUT/bench.csv. Timings on a shared machine are
 noisy, and the noise only adds time: 1. and 2. are repeated, interleaved, and
 the fastest run of each kind counts; the median of the ratios of runs of the
 same repetition is printed as well.
 
 usage: benchmark.py [--lmp build/lmp] [--out bench/out] [--quick] [--full] [--repeat 5] [--instructions]
-                    [--solution] [--before LMP] [--before-dt 2e-4] [--compare REF.csv]
+                    [--solution] [--before LMP] [--before-top DIR] [--before-dt 2e-4] [--compare REF.csv]
 """
 import argparse
 import csv
@@ -116,6 +117,9 @@ def main(argv=None):
                          "its count), not 1.-3.")
     ap.add_argument("--before", metavar="LMP",
                     help="4. also with this LAMMPS binary (an earlier build) at --before-dt, interleaved")
+    ap.add_argument("--before-top", metavar="DIR",
+                    help="a checkout of the earlier version: its examples/layer/in.sinter and potentials/ "
+                         "for the --before runs (default: this tree's)")
     ap.add_argument("--before-dt", type=float, default=2e-4,
                     help="the time step of the --before runs (s; default 2e-4, the references' step)")
     ap.add_argument("--compare", metavar="REF",
@@ -289,6 +293,8 @@ def main(argv=None):
     record("dynamics", "two 1-rank runs at once: throughput / one run", throughput, "",
            f"the machine's two cores; median of paired runs "
            f"{paired([2 * r['loop'] for r in runs[1]], pair_of_runs):.3f}")
+    record("dynamics", "speed-up 2 ranks / the two cores' throughput", rate2 / rate1 / throughput, "",
+           "goal >= 0.90")
     comm = min(zero[2]) - 0.5 * min(zero[1])
     t1, t2 = r1["loop"] / r1["steps"], r2["loop"] / r2["steps"]
     record("dynamics", "LAMMPS communication per step on 2 ranks", comm * 1e6, "us",
@@ -324,18 +330,23 @@ def example_solution(a, lmp, out, base_vars, record):
     rank (--instructions); with --before, the same with an earlier build at its time
     step, interleaved: after, before, after, ... (--solution: --repeat times, the fastest
     of each counts)"""
-    in_sinter = os.path.join(TOP, "examples", "layer", "in.sinter")
-    builds = [("", lmp, {})]
+    def input_of(top):
+        return os.path.join(top, "examples", "layer", "in.sinter")
+
+    builds = [("", lmp, {}, input_of(TOP))]
     if a.before:
-        builds.append((" before", os.path.abspath(a.before), dict(dt=a.before_dt)))
+        # the earlier build with its own input and parameter files (--before-top) at its step
+        top = os.path.abspath(a.before_top or TOP)
+        builds.append((" before", os.path.abspath(a.before),
+                       dict(dt=a.before_dt, potentials=os.path.join(top, "potentials")), input_of(top)))
     if a.full or a.solution:
         order = [b for _ in range(a.repeat if a.solution else 1) for b in builds]
         if a.before:
             order.append(builds[0])    # every run of the earlier build between two of this one
-        loops = {label: [] for label, _, _ in builds}
-        for label, binary, dt in order:
+        loops = {label: [] for label, _, _, _ in builds}
+        for label, binary, extra, inp in order:
             name = f"example{label.strip()}_{len(loops[label])}"
-            loops[label].append(lammps(binary, 2, in_sinter, f"log.{name}", dict(base_vars, name=name, **dt), out))
+            loops[label].append(lammps(binary, 2, inp, f"log.{name}", dict(base_vars, name=name, **extra), out))
         best = {label: min(runs, key=lambda r: r["loop"]) for label, runs in loops.items()}
         for label, r in best.items():
             record("solution", f"measured loop time, the example's default set-up (2 ranks){label}",
@@ -352,12 +363,12 @@ def example_solution(a, lmp, out, base_vars, record):
         # sintering on 1 rank
         t_sim = 0.4
         ir = {}
-        for label, binary, dt in builds:
+        for label, binary, extra, inp in builds:
             name = f"callgrind_layer{label.strip()}"
             cg = os.path.join(out, name)
             cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
                    "--toggle-collect=LAMMPS_NS::Verlet::run(int)"] + \
-                lammps_cmd(binary, 1, in_sinter, f"log.{name}", dict(base_vars, t_end=t_sim, name=name, **dt))
+                lammps_cmd(binary, 1, inp, f"log.{name}", dict(base_vars, t_end=t_sim, name=name, **extra))
             subprocess.run(cmd, cwd=out, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
             tot = subprocess.run(["callgrind_annotate", cg], stdout=subprocess.PIPE, text=True).stdout
             ir[label] = int(re.search(r"([\d,]+) \(100.0%\)\s+PROGRAM TOTALS", tot).group(1).replace(",", ""))

@@ -256,11 +256,17 @@ INDENT = "examples/indentation/reference/indentation.csv"
 LOG_INDENT = "examples/indentation/log.15Dec26.indent_ts60.g++.2"
 HEAT = "examples/heating/reference/"
 SERIES = HEAT + "series.csv"
-LOG_HEAT = "examples/heating/log.15Dec26.heating_T100.g++.1"
+LOG_HEAT_REF = "examples/heating/log.15Dec26.heating_T100.g++.1"   # the reference, dt = 2e-4 s
+LOG_HEAT = "examples/heating/log.22Dec26.heating_T100.g++.1"       # the default, dt = 5e-4 s
+SERIES_DT = "examples/heating/reference/dt5e-4/"                    # the series at the default
 SIZE = "examples/size/reference/size.csv"
 SPLIT = "examples/size/reference/split.csv"
 LOG_SIZE = "examples/size/log.15Dec26.size_r1.5_T110.g++.1"
 BENCH = "bench/reference/bench_15Dec26.csv"
+SOL = "bench/reference/solution_22Dec26.csv"           # the layer example against 877c808
+SOL_LOOP = "measured loop time, the example's default set-up (2 ranks)"
+SOL_IR = "instructions per simulated second, layer example, 1 rank"
+CAUSES = "bench/reference/solution_causes_22Dec26.csv"  # the same counts one cause at a time
 BENCH_C = "bench/reference/bench_15Dec26_combined.csv"
 
 
@@ -295,6 +301,17 @@ def conv_worst_all():
 def cluster_core_hours(t_sim):
     """10^6 particles sintering t_sim s at the layer example's step, 0.35 core-us per atom-step"""
     return 0.35e-6 * 1e6 * t_sim / sinter_default("dt") / 3600
+
+
+def thermo_repeats(log, csv_rel, cols=(("c_neck[2]", "x_over_rp"), ("c_neck[4]", "deltap_over_rp"),
+                                         ("c_neck[5]", "coordination"), ("Lx", "box_width_m"))):
+    """whether a log's thermo lines agree with a CSV at every time both have, to the
+    thermo's 5 digits"""
+    d = thermo(log)
+    at_t = {float(r["t_s"]): r for r in table(csv_rel)}
+    common = [k for k, t in enumerate(d["Time"]) if t in at_t]
+    return len(common) > 5 and all(
+        float(f"{num(at_t[d['Time'][k]][c]):.5g}") == d[lc][k] for k in common for lc, c in cols)
 
 
 def steps_per_collision():
@@ -413,19 +430,19 @@ def rows(doc, *items):
 
 claims(
     "README.md",
-    ("The 180 s of sintering ([[360 000]] steps) take [[2.3]] minutes of loop time on 2 ranks",
+    ("The 180 s of sintering ([[360 000]] steps) take [[1.9]] minutes of loop time on 2 ranks",
      lambda: steps(LOG_DEF), lambda: minutes(loop_time(LOG_DEF))),
     ("its mean neck radius is within [[3.5]] % of Frenkel's law at 20 s and [[4.7]] % at 60 s",
      lambda: lag(CONV5, 20), lambda: lag(CONV5, 60)),
     ("| `bash examples/two-particle/run.sh` | [[2.0]] s (n = 1) and [[2.6]] s (growth) per run",
      lambda: loop_time(LOG_TWO), lambda: loop_time(LOG_POKLUDA)),
-    ("| `bash examples/layer/run.sh` | [[2.3]] min |", lambda: minutes(loop_time(LOG_DEF))),
+    ("| `bash examples/layer/run.sh` | [[1.9]] min |", lambda: minutes(loop_time(LOG_DEF))),
     ("| `bash examples/layer/run.sh --model combined` (`combined-growth`) | [[8.8]] min ([[12.8]] min) at dt = 2e-4 s |",
      lambda: minutes(loop_time(LOG_COMB)), lambda: minutes(loop_time(LOG_GROW))),
     ("| `bash examples/indentation/run.sh` | [[1.5]] min per indentation",
      lambda: minutes(loop_time(LOG_INDENT))),
-    ("| `bash examples/heating/run.sh`, `series.sh` | [[36]] min for the 100 °C case on one rank |",
-     lambda: minutes(loop_time(LOG_HEAT))),
+    ("| `bash examples/heating/run.sh`, `series.sh` | [[5.5]] min for the 100 °C case on one rank, [[17.5]] min "
+     "for the series |", lambda: minutes(loop_time(LOG_HEAT)), lambda: minutes(series_wall())),
     ("| `bash examples/size/run.sh` | [[2.4]] min per heating case",
      lambda: minutes(loop_time(LOG_SIZE))),
     ("The combined model is [[1.61]] times Frenkel at 10 s and [[0.98]] of it at 120 s",
@@ -726,13 +743,15 @@ claims(
      lambda: at(N1, 0, "thickness_m") * 1e6, lambda: at(N1, 180, "thickness_m") * 1e6,
      lambda: at(N1, 0, "sphere_volume_fraction"), lambda: at(N1, 180, "sphere_volume_fraction"),
      lambda: at(N1, 0, "coordination"), lambda: at(N1, 180, "coordination")),
-    ("- **Cost:** [[141]] s of loop time on 2 ranks at the default dt = 5e-4 s ([[360 000]] steps,\n"
+    ("- **Cost:** [[112]] s of loop time on 2 ranks at the default dt = 5e-4 s ([[360 000]] steps,\n"
      "  `log.22Dec26.layer_n1.g++.2`), against [[450]] s for the reference at 2e-4 s",
      lambda: loop_time(LOG_DEF), lambda: steps(LOG_DEF), lambda: loop_time(LOG_N1)),
-    ("  - Pair takes [[108]] s: the free layer ends with [[6.9]] contacts per particle, the held film "
+    ("In one invocation, the build of 877c808 with its\n  own input at its 2e-4 s took [[358]] s: [[0.312]] of "
+     "the time", lambda: bench(SOL, SOL_LOOP + " before"), lambda: bench(SOL, "the example's loop time / before (2 ranks)")),
+    ("  - Pair takes [[82]] s: the free layer ends with [[6.9]] contacts per particle, the held film "
      "with [[5.6]].", lambda: log_section(LOG_DEF, "Pair"), lambda: at(CONV5, 180, "coordination"),
      lambda: at(SUB, 180, "coordination")),
-    ("  - Modify takes [[14.0]] s: the barostat and the virial of every step.",
+    ("  - Modify takes [[13.5]] s: the barostat and the virial of every step.",
      lambda: log_section(LOG_DEF, "Modify")),
     ("  - There are [[87]] neighbour-list builds.", lambda: log_count(LOG_DEF, "Neighbor list builds")),
     ("reference at dt = 2e-4 s ([[900 000]] steps, [[450]] s of loop time on 2 ranks)",
@@ -993,6 +1012,45 @@ START70 = HEAT + "heating_T110_hold20_start70.csv"
 HOLD20 = HEAT + "heating_T110_hold20.csv"
 
 
+def heating_default(name):
+    """a variable's default in the heating example's in.heating"""
+    text = open(path("examples/heating/in.heating")).read()
+    return float(re.search(rf"^variable\s+{name}\s+index\s+(\S+)", text, re.M).group(1))
+
+
+def series_protocol():
+    """the simulated time of the series' five cases (s), from the references' CSVs"""
+    return sum(last(HEAT + f"heating_T{T}.csv", "t_s") for T in (90, 95, 100, 105, 110))
+
+
+def series_branches():
+    """the simulated time of their ten quench branches (s): each from its hold to 50 C"""
+    return sum(last(HEAT + f"heating_T{T}_hold{h}.csv", "t_s") - column(HEAT + f"heating_T{T}_hold{h}.csv", "t_s")[0]
+               for T in (90, 95, 100, 105, 110) for h in (20, 60))
+
+
+def heat_case(run, col):
+    """the 100 C case timed against the build before, one invocation (bench/reference)"""
+    return value("bench/reference/heating_case_22Dec26.csv", col, run=run)
+
+
+def series_wall():
+    """series.sh's wall time for its cases at the default step (s)"""
+    return float(logged(SERIES_DT + "series_run.txt", r"^\[series\] cases: (\d+) s wall time"))
+
+
+def series_dt_change():
+    """the largest change (%) of the series' table at the default step against the references'"""
+    cols = ("x_over_rp", "deltap_over_rp", "coordination", "sphere_volume_fraction")
+    ref = {(r["T_hold_C"], r["hold_s"]): r for r in table(SERIES)}
+    worst = 0.0
+    for r in table(SERIES_DT + "series.csv"):
+        old = ref[(r["T_hold_C"], r["hold_s"])]
+        worst = max([worst] + [100 * abs(num(r[c]) / num(old[c]) - 1) for c in cols]
+                    + [100 * abs((100 + num(r["thickness_change_pct"])) / (100 + num(old["thickness_change_pct"])) - 1)])
+    return worst
+
+
 def on_reaching(rel, T_C, col):
     ts = column(rel, "T_stage_C")
     return column(rel, col)[ts.index(T_C)]
@@ -1000,10 +1058,26 @@ def on_reaching(rel, T_C, col):
 
 claims(
     H,
-    ("1.15 million steps in [[36]] min of loop time on one rank.", lambda: minutes(loop_time(LOG_HEAT))),
-    ("`log.15Dec26.heating_T100.g++.1` is the log of the 100 °C case of the series: [[1.15]] million steps",
-     lambda: steps(LOG_HEAT) / 1e6),
-    ("The 100 °C case ran at [[529]] steps/s on its rank", lambda: steps(LOG_HEAT) / loop_time(LOG_HEAT)),
+    ("`log.22Dec26.heating_T100.g++.1` is the log of the 100 °C case at the default step:\n[[0.46]] million steps "
+     "in [[5.5]] min of loop time on one rank", lambda: steps(LOG_HEAT) / 1e6,
+     lambda: minutes(loop_time(LOG_HEAT))),
+    ("the 110 °C case has [[0.54]]\nmillion", lambda: last(SERIES_DT + "heating_T110_dt5e-4.csv", "t_s")
+     / heating_default("dt") / 1e6),
+    ("At the default step the series is [[2.5]] million steps of 2178 particles\n([[1152]] s of protocol in the "
+     "five cases and [[104]] s in their quench branches)",
+     lambda: (series_protocol() + series_branches()) / heating_default("dt") / 1e6,
+     lambda: series_protocol(), lambda: series_branches()),
+    ("`series.sh` took [[1049]] s for its cases, [[17.5]] min", lambda: series_wall(),
+     lambda: minutes(series_wall())),
+    ("moves by\nless than [[0.4]] % from the references' `series.csv`",
+     lambda: math.ceil(10 * series_dt_change()) / 10),
+    ("The 100 °C case ran at [[1386]] steps/s on its rank", lambda: steps(LOG_HEAT) / loop_time(LOG_HEAT)),
+    ("with its two branches took [[351]] s of loop time on one rank, and [[916]] s with the build of\n"
+     "877c808 at its default step of 2e-4 s: [[0.383]] of the time ([[0.958]] per step).",
+     lambda: heat_case("after", "loop_s"), lambda: heat_case("before", "loop_s"),
+     lambda: heat_case("after", "loop_s") / heat_case("before", "loop_s"),
+     lambda: heat_case("after", "loop_s") / heat_case("after", "steps")
+     / (heat_case("before", "loop_s") / heat_case("before", "steps"))),
     ("So the ramp adds [[8.5]] s at 110 °C, [[43]] % of a 20 s hold, and the quench [[2]] %.",
      lambda: t_eq(110, "ramp"), lambda: 100 * t_eq(110, "ramp") / 20.0,
      lambda: 100 * t_eq(110, "quench") / 20.0),
@@ -1969,6 +2043,41 @@ claims(
      lambda: 100 * (vrc("Verlet::run") / vrc("shared no Verlet::run") - 1)),
 )
 
+# the time to solution of the layer example (bench/README.md), against 877c808
+def cause(case):
+    """instructions per simulated second of the layer example with one cause removed"""
+    return value(CAUSES, "instructions_in_Verlet_run", case=case) / (value(CAUSES, "steps", case=case)
+                                                                     * (2e-4 if case == "step_2e-4" else 5e-4))
+
+
+rows(
+    "bench/README.md",
+    ("| loop time on 2 ranks |", lambda: bench(SOL, SOL_LOOP + " before"), lambda: bench(SOL, SOL_LOOP),
+     lambda: bench(SOL, "the example's loop time / before (2 ranks)"), lambda: 0.4),
+    ("| time per step on 2 ranks |", lambda: bench(SOL, "the example's time per step / before (2 ranks)")),
+    ("| instructions per simulated second, 1 rank (callgrind inside `Verlet::run`, 0.4 s of sintering) |",
+     lambda: bench(SOL, SOL_IR + " before"), lambda: bench(SOL, SOL_IR),
+     lambda: bench(SOL, "instructions per simulated second / before"), lambda: 0.4),
+)
+claims(
+    "bench/README.md",
+    ("Against 3.0e10, the count of e3153ab that set the goal, [[1.030e10]] is [[0.343]].",
+     lambda: bench(SOL, SOL_IR), lambda: bench(SOL, SOL_IR) / 3.0e10),
+    ("- [[0.401]] of those at dt = 2e-4 s", lambda: cause("all_three") / cause("step_2e-4")),
+    ("- [[0.845]] of those with the frictionless contacts' tangential model",
+     lambda: cause("all_three") / cause("tangential_history")),
+    ("- [[0.921]] of those with the build of 877c808", lambda: cause("all_three") / cause("loop_before")),
+    ("Their product, [[0.312]], is the [[0.313]] measured with all three removed at once.",
+     lambda: cause("all_three") ** 3 / (cause("step_2e-4") * cause("tangential_history") * cause("loop_before")),
+     lambda: bench(SOL, "instructions per simulated second / before")),
+    ("(`bench/reference/heating_case_22Dec26.csv`), takes [[0.383]] of the time of 877c808's at\n2e-4 s "
+     "([[0.958]] per step", lambda: heat_case("after", "loop_s") / heat_case("before", "loop_s"),
+     lambda: heat_case("after", "loop_s") / heat_case("after", "steps")
+     / (heat_case("before", "loop_s") / heat_case("before", "steps"))),
+    ("The\nwhole series, one command, took [[17.5]] min", lambda: minutes(series_wall())),
+)
+
+
 # the specialised force loop of sinter (bench/README.md), callgrind counts
 HPC = "bench/reference/hotpath_callgrind_22Dec26.csv"
 
@@ -2708,6 +2817,15 @@ claims(
     ("--heal --yield cavity` | [[53]] min in one command ([[15]] heating cases, [[45]] indentations)",
      lambda: run_minutes(DRIED + "run.txt")[1], lambda: count(DRIED + "run.txt", "heated, held"),
      lambda: count(DRIED + "run.txt", r"indented \(")),
+)
+
+
+claims(
+    "examples/layer/README.md",
+    ("\"WARNING: Restart file has\n  [[6]] history values per contact, pair style granular has [[3]]: the first [[3]] are read",
+     lambda: logged(LOG_DEF, r"Restart file has (\d+) history"),
+     lambda: logged(LOG_DEF, r"pair style granular has (\d+)") if thermo_repeats(LOG_DEF, CONV5) else math.nan,
+     lambda: logged(LOG_DEF, r"the first (\d+) are read")),
 )
 
 
