@@ -263,6 +263,7 @@ SIZE = "examples/size/reference/size.csv"
 SPLIT = "examples/size/reference/split.csv"
 LOG_SIZE = "examples/size/log.15Dec26.size_r1.5_T110.g++.1"
 BENCH = "bench/reference/bench_15Dec26.csv"
+B22 = "bench/reference/bench_22Dec26.csv"              # 1.-3. on the day of SOL
 SOL = "bench/reference/solution_22Dec26.csv"           # the layer example against 877c808
 SOL_LOOP = "measured loop time, the example's default set-up (2 ranks)"
 SOL_IR = "instructions per simulated second, layer example, 1 rank"
@@ -2063,8 +2064,10 @@ claims(
     "bench/README.md",
     ("Against 3.0e10, the count of e3153ab that set the goal, [[1.030e10]] is [[0.343]].",
      lambda: bench(SOL, SOL_IR), lambda: bench(SOL, SOL_IR) / 3.0e10),
-    ("- [[0.401]] of those at dt = 2e-4 s", lambda: cause("all_three") / cause("step_2e-4")),
-    ("- [[0.845]] of those with the frictionless contacts' tangential model",
+    ("- [[0.401]] of those at dt = 2e-4 s: the time step, [[2.5]] times fewer steps, each of them\n  [[1.002]] times "
+     "as costly;", lambda: cause("all_three") / cause("step_2e-4"), lambda: 5e-4 / 2e-4,
+     lambda: cause("all_three") / cause("step_2e-4") * 2.5),
+    ("- [[0.845]] of those with `linear_history` (μ = 0) for the frictionless contacts",
      lambda: cause("all_three") / cause("tangential_history")),
     ("- [[0.921]] of those with the build of 877c808", lambda: cause("all_three") / cause("loop_before")),
     ("Their product, [[0.312]], is the [[0.313]] measured with all three removed at once.",
@@ -2075,6 +2078,24 @@ claims(
      lambda: heat_case("after", "loop_s") / heat_case("after", "steps")
      / (heat_case("before", "loop_s") / heat_case("before", "steps"))),
     ("The\nwhole series, one command, took [[17.5]] min", lambda: minutes(series_wall())),
+    ("the Pair time sinter / hooke is [[0.940]] (median of paired runs [[0.946]]; goal",
+     lambda: bench(B22, "ratio sinter / hooke (pair granular)"),
+     lambda: bench_median(B22, "ratio sinter / hooke (pair granular)")),
+    ("the layer's 2-rank speed-up is [[1.675]] against [[1.98]]\nfor two independent 1-rank runs at once, "
+     "[[0.846]] of what the two cores give", lambda: bench(B22, "speed-up 2 ranks / 1 rank"),
+     lambda: bench(B22, "two 1-rank runs at once: throughput / one run"),
+     lambda: bench(B22, "speed-up 2 ranks / the two cores' throughput")),
+    ("costs\n[[33.4]] µs per step, [[12.7]] % of a 2-rank step; with it and the cores' throughput one expects\n"
+     "[[1.721]], [[0.869]] of the cores, so the communication accounts for all but [[2.7]] % of the gap.",
+     lambda: bench(B22, "LAMMPS communication per step on 2 ranks"),
+     lambda: comment_of(B22, "LAMMPS communication per step on 2 ranks", r"([0-9.]+)% of a 2-rank step"),
+     lambda: bench(B22, "expected: T1 / (T1 / throughput + communication)"),
+     lambda: bench(B22, "expected: T1 / (T1 / throughput + communication)")
+     / bench(B22, "two 1-rank runs at once: throughput / one run"),
+     lambda: 100 * (bench(B22, "expected: T1 / (T1 / throughput + communication)")
+                    / bench(B22, "speed-up 2 ranks / 1 rank") - 1)),
+    ("over that of 4356 on 2)\nis [[0.906]].",
+     lambda: bench(B22, "weak scaling: time/step 2178 on 1 rank / 4356 on 2")),
 )
 
 
@@ -2822,6 +2843,8 @@ claims(
 
 claims(
     "examples/layer/README.md",
+    ("three history values per contact: [[0.845]] of the instructions",
+     lambda: cause("all_three") / cause("tangential_history")),
     ("\"WARNING: Restart file has\n  [[6]] history values per contact, pair style granular has [[3]]: the first [[3]] are read",
      lambda: logged(LOG_DEF, r"Restart file has (\d+) history"),
      lambda: logged(LOG_DEF, r"pair style granular has (\d+)") if thermo_repeats(LOG_DEF, CONV5) else math.nan,
