@@ -247,7 +247,8 @@ S500H_CELLS = LAYER + "layer500_tau66_held_volume_volume.csv"
 LOG_VISC = "examples/layer/log.17Dec26.layer_n1_viscous.g++.2"
 LOG_N1 = "examples/layer/log.15Dec26.layer_n1.g++.2"    # the reference, dt = 2e-4 s
 LOG_DEF = "examples/layer/log.22Dec26.layer_n1.g++.2"   # the default, dt = 5e-4 s
-CONV5 = LAYER + "conv_dt5e-4.csv"                        # its CSV
+DEF_CSV = LAYER + "layer_n1_default.csv"                 # its CSV
+CONV5 = LAYER + "conv_dt5e-4.csv"                        # the same with linear_history
 LOG_COMB = "examples/layer/log.15Dec26.layer_combined.g++.2"
 LOG_GROW = "examples/layer/log.15Dec26.layer_combined_growth.g++.2"
 LOG_TWO = "examples/two-particle/log.15Dec26.two-particle.n1.g++.1"
@@ -256,7 +257,6 @@ INDENT = "examples/indentation/reference/indentation.csv"
 LOG_INDENT = "examples/indentation/log.15Dec26.indent_ts60.g++.2"
 HEAT = "examples/heating/reference/"
 SERIES = HEAT + "series.csv"
-LOG_HEAT_REF = "examples/heating/log.15Dec26.heating_T100.g++.1"   # the reference, dt = 2e-4 s
 LOG_HEAT = "examples/heating/log.22Dec26.heating_T100.g++.1"       # the default, dt = 5e-4 s
 SERIES_DT = "examples/heating/reference/dt5e-4/"                    # the series at the default
 SIZE = "examples/size/reference/size.csv"
@@ -274,7 +274,7 @@ BENCH_C = "bench/reference/bench_15Dec26_combined.csv"
 # the layer runs with a log: its thermo lines (every 10 s) give the times the CSV
 # (every 3 s) does not sample
 # (these logs' v_solid is the sphere-volume fraction: whole spheres over lx ly h)
-RUN_LOG = {N1: LOG_N1, CONV5: LOG_DEF, COMB: LOG_COMB, GROW: LOG_GROW}
+RUN_LOG = {N1: LOG_N1, DEF_CSV: LOG_DEF, COMB: LOG_COMB, GROW: LOG_GROW}
 LOG_COLUMNS = {"x_over_rp": "c_neck[2]", "deltap_over_rp": "c_neck[4]",
                "coordination": "c_neck[5]", "thickness_m": "v_thick",
                "sphere_volume_fraction": "v_solid", "box_width_m": "Lx",
@@ -434,7 +434,7 @@ claims(
     ("The 180 s of sintering ([[360 000]] steps) take [[1.9]] minutes of loop time on 2 ranks",
      lambda: steps(LOG_DEF), lambda: minutes(loop_time(LOG_DEF))),
     ("its mean neck radius is within [[3.5]] % of Frenkel's law at 20 s and [[4.7]] % at 60 s",
-     lambda: lag(CONV5, 20), lambda: lag(CONV5, 60)),
+     lambda: lag(DEF_CSV, 20), lambda: lag(DEF_CSV, 60)),
     ("| `bash examples/two-particle/run.sh` | [[2.0]] s (n = 1) and [[2.6]] s (growth) per run",
      lambda: loop_time(LOG_TWO), lambda: loop_time(LOG_POKLUDA)),
     ("| `bash examples/layer/run.sh` | [[1.9]] min |", lambda: minutes(loop_time(LOG_DEF))),
@@ -750,7 +750,7 @@ claims(
     ("In one invocation, the build of 877c808 with its\n  own input at its 2e-4 s took [[358]] s: [[0.312]] of "
      "the time", lambda: bench(SOL, SOL_LOOP + " before"), lambda: bench(SOL, "the example's loop time / before (2 ranks)")),
     ("  - Pair takes [[82]] s: the free layer ends with [[6.9]] contacts per particle, the held film "
-     "with [[5.6]].", lambda: log_section(LOG_DEF, "Pair"), lambda: at(CONV5, 180, "coordination"),
+     "with [[5.6]].", lambda: log_section(LOG_DEF, "Pair"), lambda: at(DEF_CSV, 180, "coordination"),
      lambda: at(SUB, 180, "coordination")),
     ("  - Modify takes [[13.5]] s: the barostat and the virial of every step.",
      lambda: log_section(LOG_DEF, "Modify")),
@@ -917,7 +917,7 @@ rows(
     ("| mean x/r_p |", *[(lambda t=t: layer(N1, t, "x_over_rp")) for t in (20, 60, 120, 180)]),
     ("| Frenkel sqrt(t/τ_s) |", *[(lambda t=t: frenkel(t)) for t in (20, 60, 120, 180)]),
     ("| **ratio sim / Frenkel** |", *[(lambda t=t: over_frenkel(N1, t)) for t in (20, 60, 120, 180)]),
-    ("| ratio at the default dt = 5e-4 s |", *[(lambda t=t: over_frenkel(CONV5, t)) for t in (20, 60, 120, 180)]),
+    ("| ratio at the default dt = 5e-4 s |", *[(lambda t=t: over_frenkel(DEF_CSV, t)) for t in (20, 60, 120, 180)]),
     ("| film held by its substrate (d) |", *[(lambda t=t: ctl("layer_n1_substrate", t, "x_over_frenkel"))
                                              for t in (20, 60, 120, 180)]),
     ("| free: n = 3 / n = 1 |", None, None, None,
@@ -2062,23 +2062,25 @@ rows(
 )
 claims(
     "bench/README.md",
-    ("Against 3.0e10, the count of e3153ab that set the goal, [[1.030e10]] is [[0.343]].",
-     lambda: bench(SOL, SOL_IR), lambda: bench(SOL, SOL_IR) / 3.0e10),
     ("- [[0.401]] of those at dt = 2e-4 s: the time step, [[2.5]] times fewer steps, each of them\n  [[1.002]] times "
      "as costly;", lambda: cause("all_three") / cause("step_2e-4"), lambda: 5e-4 / 2e-4,
      lambda: cause("all_three") / cause("step_2e-4") * 2.5),
     ("- [[0.845]] of those with `linear_history` (μ = 0) for the frictionless contacts",
      lambda: cause("all_three") / cause("tangential_history")),
     ("- [[0.921]] of those with the build of 877c808", lambda: cause("all_three") / cause("loop_before")),
-    ("Their product, [[0.312]], is the [[0.313]] measured with all three removed at once.",
+    ("Their product, [[0.312]], against the [[0.313]] measured with all three removed at once (within\n"
+     "[[0.4]] %).",
      lambda: cause("all_three") ** 3 / (cause("step_2e-4") * cause("tangential_history") * cause("loop_before")),
-     lambda: bench(SOL, "instructions per simulated second / before")),
-    ("(`bench/reference/heating_case_22Dec26.csv`), takes [[0.383]] of the time of 877c808's at\n2e-4 s "
+     lambda: bench(SOL, "instructions per simulated second / before"),
+     lambda: math.ceil(1000 * abs(cause("all_three") ** 3 / (cause("step_2e-4") * cause("tangential_history")
+                                                          * cause("loop_before"))
+                                  / bench(SOL, "instructions per simulated second / before") - 1)) / 10),
+    ("(`bench/reference/heating_case_22Dec26.csv`),\ntakes [[0.383]] of the time of 877c808's at 2e-4 s "
      "([[0.958]] per step", lambda: heat_case("after", "loop_s") / heat_case("before", "loop_s"),
      lambda: heat_case("after", "loop_s") / heat_case("after", "steps")
      / (heat_case("before", "loop_s") / heat_case("before", "steps"))),
-    ("The\nwhole series, one command, took [[17.5]] min", lambda: minutes(series_wall())),
-    ("the Pair time sinter / hooke is [[0.940]] (median of paired runs [[0.946]]; goal",
+    ("The whole series, one command, took\n[[17.5]] min", lambda: minutes(series_wall())),
+    ("the Pair time sinter / hooke is [[0.940]] (median of paired runs [[0.946]]).",
      lambda: bench(B22, "ratio sinter / hooke (pair granular)"),
      lambda: bench_median(B22, "ratio sinter / hooke (pair granular)")),
     ("the layer's 2-rank speed-up is [[1.675]] against [[1.98]]\nfor two independent 1-rank runs at once, "
@@ -2086,14 +2088,20 @@ claims(
      lambda: bench(B22, "two 1-rank runs at once: throughput / one run"),
      lambda: bench(B22, "speed-up 2 ranks / the two cores' throughput")),
     ("costs\n[[33.4]] µs per step, [[12.7]] % of a 2-rank step; with it and the cores' throughput one expects\n"
-     "[[1.721]], [[0.869]] of the cores, so the communication accounts for all but [[2.7]] % of the gap.",
+     "[[1.721]], [[0.869]] of the cores. The measured [[1.675]] is [[2.7]] % below that: the communication\n"
+     "accounts for [[85]] % of the gap to the cores' [[1.98]].",
      lambda: bench(B22, "LAMMPS communication per step on 2 ranks"),
      lambda: comment_of(B22, "LAMMPS communication per step on 2 ranks", r"([0-9.]+)% of a 2-rank step"),
      lambda: bench(B22, "expected: T1 / (T1 / throughput + communication)"),
      lambda: bench(B22, "expected: T1 / (T1 / throughput + communication)")
      / bench(B22, "two 1-rank runs at once: throughput / one run"),
-     lambda: 100 * (bench(B22, "expected: T1 / (T1 / throughput + communication)")
-                    / bench(B22, "speed-up 2 ranks / 1 rank") - 1)),
+     lambda: bench(B22, "speed-up 2 ranks / 1 rank"),
+     lambda: 100 * (1 - bench(B22, "speed-up 2 ranks / 1 rank")
+                    / bench(B22, "expected: T1 / (T1 / throughput + communication)")),
+     lambda: 100 * (bench(B22, "two 1-rank runs at once: throughput / one run")
+                    - bench(B22, "expected: T1 / (T1 / throughput + communication)"))
+     / (bench(B22, "two 1-rank runs at once: throughput / one run") - bench(B22, "speed-up 2 ranks / 1 rank")),
+     lambda: bench(B22, "two 1-rank runs at once: throughput / one run")),
     ("over that of 4356 on 2)\nis [[0.906]].",
      lambda: bench(B22, "weak scaling: time/step 2178 on 1 rank / 4356 on 2")),
 )
@@ -2123,10 +2131,10 @@ rows(
     ("| instructions in Pair, sinter / `gran/hooke/history` |",
      lambda: hpc("before force sinter") / hpc("force classic"),
      lambda: hpc("after force sinter") / hpc("force classic")),
-    ("| loop time, the layer example's default set-up, 20 000 steps at dt = 2e-4 s on 2 ranks (fastest of 3, interleaved; "
+    ("| loop time, the layer example's free set-up with `linear_history` (μ = 0), 20 000 steps at dt = 2e-4 s on 2 ranks (fastest of 3, interleaved; "
      "`bench/reference/hotpath_timing_22Dec26.csv`) |", lambda: hpt("before loop"), lambda: hpt("after loop"),
      lambda: hpt("after loop") / hpt("before loop"), lambda: hpt("after pair") / hpt("before pair")),
-    ("| instructions per simulated second, the layer example's default set-up at dt = 2e-4 s, 1 rank |",
+    ("| instructions per simulated second, the layer example's free set-up at dt = 2e-4 s with `linear_history` (μ = 0), 1 rank |",
      lambda: hpc("before layer per simulated second"), lambda: hpc("after layer per simulated second"),
      lambda: hpc("after layer per simulated second") / hpc("before layer per simulated second")),
 )
@@ -2843,11 +2851,14 @@ claims(
 
 claims(
     "examples/layer/README.md",
-    ("three history values per contact: [[0.845]] of the instructions",
+    ("gives, bit for bit (the default [[180]] s run's CSV, `reference/layer_n1_default.csv`,\n  is "
+     "`reference/conv_dt5e-4.csv`, made with `linear_history`, to all its digits)",
+     lambda: last(DEF_CSV, "t_s") if open(path(DEF_CSV)).read() == open(path(CONV5)).read() else math.nan),
+    ("three history values per contact: [[0.845]] of the\n  instructions",
      lambda: cause("all_three") / cause("tangential_history")),
-    ("\"WARNING: Restart file has\n  [[6]] history values per contact, pair style granular has [[3]]: the first [[3]] are read",
+    ("\"Restart file has [[6]] history\n  values per contact, pair style granular has [[3]]: the first [[3]] are read",
      lambda: logged(LOG_DEF, r"Restart file has (\d+) history"),
-     lambda: logged(LOG_DEF, r"pair style granular has (\d+)") if thermo_repeats(LOG_DEF, CONV5) else math.nan,
+     lambda: logged(LOG_DEF, r"pair style granular has (\d+)") if thermo_repeats(LOG_DEF, DEF_CSV) else math.nan,
      lambda: logged(LOG_DEF, r"the first (\d+) are read")),
 )
 
