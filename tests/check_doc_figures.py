@@ -2080,6 +2080,12 @@ claims(
      lambda: heat_case("after", "loop_s") / heat_case("after", "steps")
      / (heat_case("before", "loop_s") / heat_case("before", "steps"))),
     ("The whole series, one command, took\n[[17.5]] min", lambda: minutes(series_wall())),
+    ("same kind of machine, 22 Dec) the fix's Modify time is [[1.371]] times the Pair time of\n`sinter/combined`, "
+     "and the loop time with it [[2.657]] times that without. The volume rule's\ncount below also has the fix's "
+     "radii at [[58.0]] % of a growing layer's step.",
+     lambda: bench(B22, "fix sinter/grow: Modify time / Pair time of sinter/combined"),
+     lambda: bench(B22, "loop time ratio sinter/combined + sinter/grow / sinter/combined"),
+     lambda: 100 * vrc("FixSinterGrow::pre_force") / vrc("Verlet::run")),
     ("the Pair time sinter / hooke is [[0.940]] (median of paired runs [[0.946]]).",
      lambda: bench(B22, "ratio sinter / hooke (pair granular)"),
      lambda: bench_median(B22, "ratio sinter / hooke (pair granular)")),
