@@ -61,22 +61,29 @@ def snapshots(path):
             yield step, cols, rows.reshape(n, len(cols))
 
 
-def dump_times(path, dt):
-    """{step: simulated time} of a LAMMPS text dump: its ITEM: TIME (dump_modify time yes,
-    as examples/layer/in.sinter writes), else step * dt"""
-    times = {}
+def dump_headers(path, dt):
+    """{step: (simulated time, ((xlo, xhi), (ylo, yhi)))} of a LAMMPS text dump: the time
+    its ITEM: TIME (dump_modify time yes, as examples/layer/in.sinter writes), else
+    step * dt"""
+    headers, t = {}, None
     with open(path) as f:
-        t = None
         for line in f:
-            if line.startswith("ITEM: TIME") and not line.startswith("ITEM: TIMESTEP"):
-                t = float(f.readline())
-            elif line.startswith("ITEM: TIMESTEP"):
+            if line.startswith("ITEM: TIMESTEP"):
                 step = int(f.readline())
                 if t is None and dt is None:
                     sys.exit(f"analyze_contacts.py: {path} has no ITEM: TIME: give the run's --dt")
-                times[step] = t if t is not None else step * dt
-                t = None
-    return times
+                time_of_step, t = (t if t is not None else step * dt), None
+            elif line.startswith("ITEM: TIME"):
+                t = float(f.readline())
+            elif line.startswith("ITEM: BOX BOUNDS"):
+                headers[step] = (time_of_step, tuple(tuple(float(v) for v in f.readline().split()[:2])
+                                                     for _ in range(2)))
+    return headers
+
+
+def dump_times(path, dt):
+    """{step: simulated time} of a LAMMPS text dump (dump_headers())"""
+    return {step: t for step, (t, _) in dump_headers(path, dt).items()}
 
 
 def pair_radii(ids, radii, i1, i2):
@@ -85,22 +92,9 @@ def pair_radii(ids, radii, i1, i2):
     return np.array([radius[i] for i in i1]), np.array([radius[i] for i in i2])
 
 
-def box_bounds(path):
-    """{step: ((xlo, xhi), (ylo, yhi))} of a LAMMPS text dump"""
-    bounds = {}
-    with open(path) as f:
-        for line in f:
-            if line.startswith("ITEM: TIMESTEP"):
-                step = int(f.readline())
-            elif line.startswith("ITEM: BOX BOUNDS"):
-                bounds[step] = tuple(tuple(float(v) for v in f.readline().split()[:2])
-                                     for _ in range(2))
-    return bounds
-
-
-def box_widths(path):
-    """{step: box width in x} of a LAMMPS text dump"""
-    return {step: b[0][1] - b[0][0] for step, b in box_bounds(path).items()}
+def box_widths(headers):
+    """{step: box width in x} of a dump's headers (dump_headers())"""
+    return {step: b[0][1] - b[0][0] for step, (_, b) in headers.items()}
 
 
 def nonaffine_displacements(name, dt):
@@ -108,14 +102,14 @@ def nonaffine_displacements(name, dt):
     dump: the displacement less the affine one of the layer, whose box scales its
     in-plane coordinates (x - xlo) L / L0 and whose thickness 2 <z> scales the height
     above the base wall (z h / h0); in-plane by minimum image"""
-    bounds = box_bounds(name + ".dump")
-    times = dump_times(name + ".dump", dt)
+    headers = dump_headers(name + ".dump", dt)
     first, out = None, {}
     for step, cols, rows in snapshots(name + ".dump"):
         order = np.argsort(rows[:, cols.index("id")])
         r = rows[order][:, [cols.index(c) for c in ("x", "y", "z")]]
-        lo = np.array([bounds[step][0][0], bounds[step][1][0]])
-        width = np.array([bounds[step][0][1], bounds[step][1][1]]) - lo
+        t, bounds = headers[step]
+        lo = np.array([bounds[0][0], bounds[1][0]])
+        width = np.array([bounds[0][1], bounds[1][1]]) - lo
         thick = 2 * r[:, 2].mean()
         radius = rows[:, cols.index("radius")].mean()
         if first is None:
@@ -125,7 +119,7 @@ def nonaffine_displacements(name, dt):
                                   r0[:, 2] * thick / thick0])
         d = r - affine
         d[:, :2] -= width * np.round(d[:, :2] / width)
-        out[round(times[step], 6)] = float(np.linalg.norm(d, axis=1).mean() / radius)
+        out[round(t, 6)] = float(np.linalg.norm(d, axis=1).mean() / radius)
     return out
 
 
@@ -133,8 +127,8 @@ def contact_states(name, dt, fa):
     """{t: (contact keys, f_ep / f_a, x / r_p, delta_p / r_p of each pair contact,
     layer thickness 2 <z>, box width)} of every dumped time"""
     atoms = {s: (c, r) for s, c, r in snapshots(name + ".dump")}
-    widths = box_widths(name + ".dump")
-    times = dump_times(name + ".dump", dt)
+    headers = dump_headers(name + ".dump", dt)
+    widths = box_widths(headers)
     states = {}
     for step, cols, rows in snapshots(name + ".contacts"):
         c = {col: rows[:, k] for k, col in enumerate(cols)}
@@ -144,7 +138,7 @@ def contact_states(name, dt, fa):
         thickness = 2 * arows[:, acols.index("z")].mean()
         rp = 2 * r1 * r2 / (r1 + r2)
         keys = list(zip(np.minimum(i1, i2).tolist(), np.maximum(i1, i2).tolist()))
-        states[round(times[step], 6)] = (keys, (c["c_pl[2]"] + fa) / fa, c["c_pl[4]"] / rp,
+        states[round(headers[step][0], 6)] = (keys, (c["c_pl[2]"] + fa) / fa, c["c_pl[4]"] / rp,
                                        c["c_pl[3]"] / rp, thickness, widths[step])
     return states
 

@@ -228,7 +228,8 @@ class DumpTimesTest(unittest.TestCase):
             p = os.path.join(d, "a.dump")
             self.write_dump(p, True)
             self.assertEqual(analyze_contacts.dump_times(p, 1.0), {0: 0.0, 40000: 20.0})
-            self.assertEqual(analyze_contacts.box_widths(p), {0: 1.0, 40000: 1.0})
+            self.assertEqual(analyze_contacts.box_widths(analyze_contacts.dump_headers(p, None)),
+                             {0: 1.0, 40000: 1.0})
             self.write_dump(p, False)
             self.assertEqual(analyze_contacts.dump_times(p, 2e-4), {0: 0.0, 40000: 8.0})
             with self.assertRaises(SystemExit):
