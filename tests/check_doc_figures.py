@@ -49,6 +49,17 @@ def path(rel):
     return os.path.join(TOP, rel)
 
 
+def default_of(rel, name):
+    """a variable's default (its 'variable NAME index VALUE' line) in a LAMMPS input or the
+    log that echoes it"""
+    with open(path(rel)) as f:
+        return float(re.search(rf"^variable\s+{re.escape(name)}\s+index\s+(\S+)", f.read(), re.M).group(1))
+
+
+IN_SINTER = "examples/layer/in.sinter"
+IN_HEATING = "examples/heating/in.heating"
+
+
 def table(rel):
     """rows of a CSV file (comment lines '#' skipped) as dicts of strings"""
     if rel not in _cache:
@@ -301,7 +312,7 @@ def conv_worst_all():
 
 def cluster_core_hours(t_sim):
     """10^6 particles sintering t_sim s at the layer example's step, 0.35 core-us per atom-step"""
-    return 0.35e-6 * 1e6 * t_sim / sinter_default("dt") / 3600
+    return 0.35e-6 * 1e6 * t_sim / default_of(IN_SINTER, "dt") / 3600
 
 
 def thermo_repeats(log, csv_rel, cols=(("c_neck[2]", "x_over_rp"), ("c_neck[4]", "deltap_over_rp"),
@@ -353,7 +364,7 @@ def conv_lost():
         text = f.read()
     before = text[:text.index("ERROR: Lost atoms")]
     times = re.findall(r"^\s+\d+\s+(\d+(?:\.\d*)?)\s", before, re.M)
-    every = float(re.search(r"^variable\s+thermo_every\s+index\s+(\S+)", text, re.M).group(1))
+    every = default_of("examples/layer/log.22Dec26.layer_n1_dt1e-3.g++.2", "thermo_every")
     return float(times[-1]), float(times[-1]) + every
 
 
@@ -471,7 +482,7 @@ claims(
     ("example's evidence: at [[4.7]] steps per collision at *kcrit* its neck radii,\n  overlaps and coordination "
      "stay within [[0.3]] % of a run with [[2.5]] times\n  more steps, at [[2.9]] the layer runs away",
      lambda: conv_tc() / 5e-4, lambda: conv_worst_all(), lambda: 5e-4 / 2e-4, lambda: conv_tc() / 8e-4),
-    ("``examples/layer`` runs at [[4.7]] steps.", lambda: conv_tc() / sinter_default("dt")),
+    ("``examples/layer`` runs at [[4.7]] steps.", lambda: conv_tc() / default_of(IN_SINTER, "dt")),
 )
 
 
@@ -543,7 +554,7 @@ claims(
      lambda: loop_time(LOG_GROW), lambda: loop_time(LOG_COMB)),
     ("sintering ([[360 000]] steps at dt = [[0.5]] ms) cost about [[35]] core-hours:\n  - [[0.64]] h on 64 cores at 85 %"
      " efficiency, with [[15 625]] particles per core;\n  - 1000 s of sintering is about [[194]] core-hours, [[1.8]] h on "
-     "128 cores.", lambda: 180 / sinter_default("dt"), lambda: sinter_default("dt") * 1e3,
+     "128 cores.", lambda: 180 / default_of(IN_SINTER, "dt"), lambda: default_of(IN_SINTER, "dt") * 1e3,
      lambda: cluster_core_hours(180), lambda: cluster_core_hours(180) / (64 * 0.85), lambda: 1e6 / 64,
      lambda: cluster_core_hours(1000), lambda: cluster_core_hours(1000) / (128 * 0.85)),
     ("(4.7 steps per collision in the\n  layer example; the model warns below [[4]])", lambda: steps_per_collision()),
@@ -834,7 +845,7 @@ claims(
     ("about [[35]] N s/m for sliding at the 180 s neck", lambda: neck_dashpot(180)),
     ("An explicit dashpot that large needs c Δt/m ≪ 1 and is [[14]] at dt = 2e-4 s ([[35]] at the\n"
      "  default 5e-4 s)", lambda: neck_dashpot(180) * 2e-4 / MASS,
-     lambda: neck_dashpot(180) * sinter_default("dt") / MASS),
+     lambda: neck_dashpot(180) * default_of(IN_SINTER, "dt") / MASS),
     ("Its relaxation times are about [[1.2]] s (sliding)", lambda: neck_dashpot(180) / 28.57),
     ("and [[12]] s (rolling)", lambda: 2.35619449 * 2.19e-7 * 666.0 / (math.pi * 1.5e-6 ** 2)
      / (4 / 3 * 4.377e6 / (2 * (1 - 0.25)))),
@@ -1013,12 +1024,6 @@ START70 = HEAT + "heating_T110_hold20_start70.csv"
 HOLD20 = HEAT + "heating_T110_hold20.csv"
 
 
-def heating_default(name):
-    """a variable's default in the heating example's in.heating"""
-    text = open(path("examples/heating/in.heating")).read()
-    return float(re.search(rf"^variable\s+{name}\s+index\s+(\S+)", text, re.M).group(1))
-
-
 def series_protocol():
     """the simulated time of the series' five cases (s), from the references' CSVs"""
     return sum(last(HEAT + f"heating_T{T}.csv", "t_s") for T in (90, 95, 100, 105, 110))
@@ -1063,10 +1068,10 @@ claims(
      "in [[5.5]] min of loop time on one rank", lambda: steps(LOG_HEAT) / 1e6,
      lambda: minutes(loop_time(LOG_HEAT))),
     ("the 110 °C case has [[0.54]]\nmillion", lambda: last(SERIES_DT + "heating_T110_dt5e-4.csv", "t_s")
-     / heating_default("dt") / 1e6),
+     / default_of(IN_HEATING, "dt") / 1e6),
     ("At the default step the series is [[2.5]] million steps of 2178 particles\n([[1152]] s of protocol in the "
      "five cases and [[104]] s in their quench branches)",
-     lambda: (series_protocol() + series_branches()) / heating_default("dt") / 1e6,
+     lambda: (series_protocol() + series_branches()) / default_of(IN_HEATING, "dt") / 1e6,
      lambda: series_protocol(), lambda: series_branches()),
     ("`series.sh` took [[1049]] s for its cases, [[17.5]] min", lambda: series_wall(),
      lambda: minutes(series_wall())),
@@ -2013,15 +2018,9 @@ def vr_check():
     return vrc("FixSinterGrow::check_volume") / vrc("checks")
 
 
-def sinter_default(name):
-    """a variable's default in the layer example's in.sinter"""
-    text = open(path("examples/layer/in.sinter")).read()
-    return float(re.search(rf"^variable\s+{name}\s+index\s+(\S+)", text, re.M).group(1))
-
-
 def volume_every():
     """the layer example's steps between the volume rule's checks (in.sinter's defaults)"""
-    return round(sinter_default("volume_every") / sinter_default("dt"))
+    return round(default_of(IN_SINTER, "volume_every") / default_of(IN_SINTER, "dt"))
 
 
 def vr_step():
@@ -2034,7 +2033,7 @@ claims(
      "[[14.7]] of its steps count ([[18.1]] M each); at the layer example's interval of [[0.5]] s ([[1000]] steps)\n"
      "it adds [[1.47]] % to a step",
      lambda: vr_check() / 1e6, lambda: vr_check() / vr_step(), lambda: vr_step() / 1e6,
-     lambda: sinter_default("volume_every"), lambda: volume_every(),
+     lambda: default_of(IN_SINTER, "volume_every"), lambda: volume_every(),
      lambda: 100 * vr_check() / (volume_every() * vr_step())),
     ("the fix's radii [[58.0]] % (the Newton solve of each radius alone [[52.3]] %), Pair [[34.6]] %.",
      lambda: 100 * vrc("FixSinterGrow::pre_force") / vrc("Verlet::run"),
@@ -2048,7 +2047,7 @@ claims(
 def cause(case):
     """instructions per simulated second of the layer example with one cause removed"""
     return value(CAUSES, "instructions_in_Verlet_run", case=case) / (value(CAUSES, "steps", case=case)
-                                                                     * (2e-4 if case == "step_2e-4" else 5e-4))
+                                                                     * value(CAUSES, "dt_s", case=case))
 
 
 rows(
