@@ -1040,6 +1040,14 @@ def heat_case(run, col):
     return value("bench/reference/heating_case_22Dec26.csv", col, run=run)
 
 
+HEAT_PROTO = "bench/reference/heating_protocol_callgrind_22Dec26.csv"
+
+
+def protocol_ir(case, times):
+    """instructions of a shortened heating run with in.heating's protocol times as formulas or numbers"""
+    return value(HEAT_PROTO, "instructions_in_Verlet_run", case=case, times=times)
+
+
 def series_wall():
     """series.sh's wall time for its cases at the default step (s)"""
     return float(logged(SERIES_DT + "series_run.txt", r"^\[series\] cases: (\d+) s wall time"))
@@ -2006,6 +2014,81 @@ claims(
      lambda: szc_change("steps10", 0.25, "E_red_MPa"), lambda: szc_change("steps10", 2, "E_red_MPa")),
 )
 
+# where the size series' time goes, and what its tests reproduce (examples/size/README.md, Time)
+SIZE_TIME = "examples/size/reference/time_22Dec26.csv"
+SIZE_MAIN = "examples/size/reference/convergence/main_22Dec26/size.csv"    # this source, again
+SIZE_SPR0 = "examples/size/reference/convergence/springs_zero/size.csv"    # pairs on linear_nohistory
+
+
+def size_core_min(run, kind):
+    """core-minutes of LAMMPS loops of one kind of run in one run of the size series"""
+    return sum(num(r["seconds"]) * int(r["ranks"]) for r in table(SIZE_TIME)
+               if r["run"] == run and r["kind"] == kind) / 60
+
+
+def size_wall(run):
+    return value(SIZE_TIME, "seconds", run=run, kind="wall")
+
+
+def ered_pairs(a, b, temps):
+    """(E_red of a, E_red of b, r) per case at the temperatures, where both have one"""
+    out = []
+    for r in table(a):
+        if float(r["T_C"]) in temps:
+            x, y = num(r["E_red_MPa"]), value(b, "E_red_MPa", r_um=r["r_um"], T_C=r["T_C"])
+            if not (math.isnan(x) or math.isnan(y)):
+                out.append((x, y, float(r["r_um"])))
+    return out
+
+
+def ered_change(a, b, temps):
+    """the largest change of E_red (%) from a to b at the temperatures"""
+    return max(100 * abs(y / x - 1) for x, y, _ in ered_pairs(a, b, temps))
+
+
+def ered_factor(a, b, temps):
+    """the largest factor between E_red of a and b at the temperatures, and its case"""
+    return max((max(x / y, y / x), x, y, rp) for x, y, rp in ered_pairs(a, b, temps))
+
+
+def ered_appear(a, b):
+    """the cases with a mean E_red in one file and none in the other"""
+    return sum(math.isnan(num(r["E_red_MPa"])) != math.isnan(value(b, "E_red_MPa", r_um=r["r_um"], T_C=r["T_C"]))
+               for r in table(a))
+
+
+LOW_T = (90, 95, 100)
+claims(
+    "examples/size/README.md",
+    ("series took [[76.8]] min, of which the heating runs' loops [[59.1]] min, the indentations'\n[[15.5]] min and the "
+     "deposits' [[0.2]] min: [[79]] % of the loop time is heating.",
+     lambda: minutes(size_wall("linear_history")), lambda: size_core_min("linear_history", "heating"),
+     lambda: size_core_min("linear_history", "test"), lambda: size_core_min("linear_history", "deposit"),
+     lambda: 100 * size_core_min("linear_history", "heating")
+     / sum(size_core_min("linear_history", k) for k in ("heating", "test", "deposit"))),
+    ("and E_red at 110 °C within [[0.01]] %. At 105 °C E_red moves by up to [[3.2]] %, and at 90–100 °C, where the\n"
+     "layers barely carry the tip, by up to a factor [[13]] ([[0.75]] µm, [[90]] °C: [[43.3]] →\n[[575]] MPa), and "
+     "[[3]] cases change between a mean and none",
+     lambda: math.ceil(100 * ered_change(SIZE, SIZE_MAIN, (110,))) / 100, lambda: ered_change(SIZE, SIZE_MAIN, (105,)),
+     lambda: ered_factor(SIZE, SIZE_MAIN, LOW_T)[0], lambda: ered_factor(SIZE, SIZE_MAIN, LOW_T)[3],
+     lambda: [float(r["T_C"]) for r in table(SIZE) if float(r["r_um"]) == ered_factor(SIZE, SIZE_MAIN, LOW_T)[3]
+              and num(r["E_red_MPa"]) == ered_factor(SIZE, SIZE_MAIN, LOW_T)[1]][0],
+     lambda: ered_factor(SIZE, SIZE_MAIN, LOW_T)[1], lambda: ered_factor(SIZE, SIZE_MAIN, LOW_T)[2],
+     lambda: ered_appear(SIZE, SIZE_MAIN)),
+    ("the same series on the other core took [[66.3]] min, [[0.863]] of the time;\nits heating runs [[0.830]] of theirs.",
+     lambda: minutes(size_wall("linear_nohistory")),
+     lambda: size_wall("linear_nohistory") / size_wall("linear_history"),
+     lambda: size_core_min("linear_nohistory", "heating") / size_core_min("linear_history", "heating")),
+    ("stays within [[0.008]] % at 110 °C,\nmoves by up to [[9.9]] % at 105 °C and, at 90–100 °C, by up to a factor "
+     "[[94]] ([[1.5]] µm,\n[[90]] °C: [[58.2]] → [[5458]] MPa).",
+     lambda: math.ceil(1000 * ered_change(SIZE_MAIN, SIZE_SPR0, (110,))) / 1000,
+     lambda: ered_change(SIZE_MAIN, SIZE_SPR0, (105,)), lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[0],
+     lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[3],
+     lambda: [float(r["T_C"]) for r in table(SIZE_MAIN) if float(r["r_um"]) == ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[3]
+              and num(r["E_red_MPa"]) == ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[1]][0],
+     lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[1], lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[2]),
+)
+
 # the volume rule's cost (bench/README.md), callgrind counts inside the run loop
 VRC = "bench/reference/volume_rule_callgrind_17Dec26.csv"
 
@@ -2078,7 +2161,22 @@ claims(
      "([[0.958]] per step", lambda: heat_case("after", "loop_s") / heat_case("before", "loop_s"),
      lambda: heat_case("after", "loop_s") / heat_case("after", "steps")
      / (heat_case("before", "loop_s") / heat_case("before", "steps"))),
-    ("The whole series, one command, took\n[[17.5]] min", lambda: minutes(series_wall())),
+    ("The whole series, one command, took [[17.5]] min", lambda: minutes(series_wall())),
+    ("the same run to all digits in\n[[0.968]] of the instructions on [[1000]] particles, [[0.917]] on [[300]]",
+     lambda: protocol_ir("size_r1.5_T110", "numbers") / protocol_ir("size_r1.5_T110", "formulas"),
+     lambda: value(HEAT_PROTO, "particles", case="size_r1.5_T110", times="numbers"),
+     lambda: protocol_ir("heating_test_packing", "numbers") / protocol_ir("heating_test_packing", "formulas"),
+     lambda: value(HEAT_PROTO, "particles", case="heating_test_packing", times="numbers")),
+    ("`linear_nohistory` gives the same heating runs in [[0.830]] of the\ntime", lambda: size_core_min(
+        "linear_nohistory", "heating") / size_core_min("linear_history", "heating")),
+    ("weak layers' E_red moves by up to a factor [[94]]", lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[0]),
+    ("The size series spends [[79]] %\nof its loop time in its [[35]] heating runs, [[21]] % in its [[75]] indentations",
+     lambda: 100 * size_core_min("linear_history", "heating")
+     / sum(size_core_min("linear_history", k) for k in ("heating", "test", "deposit")),
+     lambda: sum(r["run"] == "linear_history" and r["kind"] == "heating" for r in table(SIZE_TIME)),
+     lambda: 100 * size_core_min("linear_history", "test")
+     / sum(size_core_min("linear_history", k) for k in ("heating", "test", "deposit")),
+     lambda: sum(r["run"] == "linear_history" and r["kind"] == "test" for r in table(SIZE_TIME))),
     ("same kind of machine, 22 Dec) the fix's Modify time is [[1.371]] times the Pair time of\n`sinter/combined`, "
      "and the loop time with it [[2.657]] times that without. The volume rule's\ncount below also has the fix's "
      "radii at [[58.0]] % of a growing layer's step.",

@@ -236,6 +236,57 @@ class DumpTimesTest(unittest.TestCase):
                 analyze_contacts.dump_times(p, None)
 
 
+class LogTimesTest(unittest.TestCase):
+    """log_times.py: each LAMMPS log's loop time, steps and ranks, and the kind of run its
+    name gives (the names of examples/size and examples/heating)"""
+
+    def test_rows_and_kinds(self):
+        import csv
+        import io
+        import tempfile
+        import contextlib
+        import log_times
+        logs = {"log.deposit": [(2.5, 1, 1000)], "log.T110": [(40.0, 1, 100000), (60.0, 1, 150000)],
+                "log.T110_nosinter": [(90.0, 1, 250000)], "log.T110_site2": [(15.0, 1, 30000)],
+                "log.heating_T100": [(300.0, 2, 460000)], "log.heating_T100_hold20": [(20.0, 2, 30000)],
+                "log.other": [(1.0, 1, 10)], "log.empty": []}
+        self.assertEqual([log_times.kind_of(n) for n in logs],
+                         ["deposit", "heating", "heating", "test", "heating", "branch", "other", "other"])
+        # the heating example's names with --name suffixes
+        self.assertEqual([log_times.kind_of(n) for n in ("log.heating_T110_growth_volume",
+                          "log.heating_T110_growth_volume_hold20", "log.heating_T100_conduction_hold60",
+                          "log.heating_T100_dt5e-4", "log.T110_site")],
+                         ["heating", "branch", "branch", "heating", "other"])
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "r2"))
+            for name, loops in logs.items():
+                with open(os.path.join(d, "r2", name), "w") as f:
+                    for t, p, n in loops:
+                        f.write(f"Loop time of {t} on {p} procs for {n} steps with 1000 atoms\n")
+            out = os.path.join(d, "t.csv")
+            with contextlib.redirect_stderr(io.StringIO()) as err:
+                log_times.main(["--run", "a", d, "--wall", "a=123.4", "--out", out])
+            with open(out) as f:
+                rows = {r["log"]: r for r in csv.DictReader(f)}
+            self.assertNotIn("r2/log.empty", rows)    # no loop: not a row
+            self.assertEqual(float(rows["r2/log.T110"]["seconds"]), 100.0)
+            self.assertEqual(int(rows["r2/log.T110"]["steps"]), 250000)
+            self.assertEqual(int(rows["r2/log.heating_T100"]["ranks"]), 2)
+            self.assertEqual((rows[""]["kind"], float(rows[""]["seconds"])), ("wall", 123.4))
+            # the core-minutes per kind: loop time x ranks, (100 + 90 + 2 x 300) s
+            self.assertRegex(err.getvalue(), r"a heating\s+13\.2 core-min")
+            for bad in (["--run", "a", os.path.join(d, "none")],     # no folder
+                        ["--run", "a", os.path.join(d, "r2"), "--wall", "b=1"],    # no run b
+                        ["--run", "a", os.path.join(d, "r2"), "--wall", "a=nan"]):
+                with self.assertRaises(SystemExit), contextlib.redirect_stderr(io.StringIO()):
+                    log_times.main(bad)
+            os.makedirs(os.path.join(d, "empty"))
+            with open(os.path.join(d, "empty", "log.deposit"), "w") as f:
+                f.write("no loop here\n")
+            with self.assertRaises(SystemExit), contextlib.redirect_stderr(io.StringIO()):
+                log_times.main(["--run", "a", os.path.join(d, "empty")])    # no log with a loop
+
+
 class WLFTest(unittest.TestCase):
     """the shift of sinter/wlf and the heating protocol of examples/heating"""
 
