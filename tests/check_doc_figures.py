@@ -2017,7 +2017,8 @@ claims(
 # where the size series' time goes, and what its tests reproduce (examples/size/README.md, Time)
 SIZE_TIME = "examples/size/reference/time_22Dec26.csv"
 SIZE_MAIN = "examples/size/reference/convergence/main_22Dec26/size.csv"    # this source, again
-SIZE_SPR0 = "examples/size/reference/convergence/springs_zero/size.csv"    # pairs on linear_nohistory
+SIZE_SPR0 = "examples/size/reference/convergence/springs_zero/size.csv"    # pairs on linear_nohistory, times numbers
+GLASS_SET = "potentials/ps_glass_25C_r1.5um.lmp"
 
 
 def size_core_min(run, kind):
@@ -2027,28 +2028,36 @@ def size_core_min(run, kind):
 
 
 def size_wall(run):
+    """the wall time of one run of the size series (s), as run.sh printed it"""
     return value(SIZE_TIME, "seconds", run=run, kind="wall")
 
 
-def ered_pairs(a, b, temps):
-    """(E_red of a, E_red of b, r) per case at the temperatures, where both have one"""
+def glass_modulus_mpa():
+    """E / (1 - nu^2) of the particles' glass (MPa): no layer of them can be stiffer"""
+    return default_of(GLASS_SET, "psg_E") / (1 - default_of(GLASS_SET, "psg_nu") ** 2) / 1e6
+
+
+def ered_pairs(a, b, temps, admissible=True):
+    """(E_red of a, E_red of b, r, T) per case at the temperatures where both have one
+    (admissible: both below the glass's modulus, i.e. not a failed unloading fit)"""
     out = []
     for r in table(a):
         if float(r["T_C"]) in temps:
             x, y = num(r["E_red_MPa"]), value(b, "E_red_MPa", r_um=r["r_um"], T_C=r["T_C"])
-            if not (math.isnan(x) or math.isnan(y)):
-                out.append((x, y, float(r["r_um"])))
+            if math.isnan(x) or math.isnan(y) or (admissible and max(x, y) >= glass_modulus_mpa()):
+                continue
+            out.append((x, y, float(r["r_um"]), float(r["T_C"])))
     return out
 
 
 def ered_change(a, b, temps):
-    """the largest change of E_red (%) from a to b at the temperatures"""
-    return max(100 * abs(y / x - 1) for x, y, _ in ered_pairs(a, b, temps))
+    """the largest change of E_red (%) from a to b at the temperatures (small changes)"""
+    return max(100 * abs(y / x - 1) for x, y, _, _ in ered_pairs(a, b, temps))
 
 
 def ered_factor(a, b, temps):
-    """the largest factor between E_red of a and b at the temperatures, and its case"""
-    return max((max(x / y, y / x), x, y, rp) for x, y, rp in ered_pairs(a, b, temps))
+    """(the largest factor between E_red of a and b at the temperatures, a's, b's, r, T)"""
+    return max((max(x / y, y / x), x, y, rp, T) for x, y, rp, T in ered_pairs(a, b, temps))
 
 
 def ered_appear(a, b):
@@ -2057,36 +2066,61 @@ def ered_appear(a, b):
                for r in table(a))
 
 
+def last_digit(text):
+    """the unit of the last digit of a number as printed"""
+    mantissa, _, exponent = text.lower().partition("e")
+    decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
+    return 10.0 ** (int(exponent or 0) - decimals)
+
+
+def states_as(ref, other):
+    """1 if the layers' states of other give ref's to ref's digits (every case)"""
+    cols = ("x_over_rp", "deltap_over_rp", "coordination", "thickness_over_d", "sphere_volume_fraction")
+    return float(all(abs(num(r[c]) - value(other, c, r_um=r["r_um"], T_C=r["T_C"])) <= 0.5 * last_digit(r[c]) * (1 + 1e-9)
+                     for r in table(ref) for c in cols))
+
+
+def same_file(a, b):
+    with open(path(a), "rb") as f, open(path(b), "rb") as g:
+        return float(f.read() == g.read())
+
+
 LOW_T = (90, 95, 100)
 claims(
     "examples/size/README.md",
-    ("series took [[76.8]] min, of which the heating runs' loops [[59.1]] min, the indentations'\n[[15.5]] min and the "
-     "deposits' [[0.2]] min: [[79]] % of the loop time is heating.",
+    ("the series took [[76.8]] min, of\nwhich the heating runs' loops [[59.1]] min, the indentations' [[15.5]] min and "
+     "the deposits'\n[[0.2]] min: [[79]] % of the loop time is heating.",
      lambda: minutes(size_wall("linear_history")), lambda: size_core_min("linear_history", "heating"),
      lambda: size_core_min("linear_history", "test"), lambda: size_core_min("linear_history", "deposit"),
      lambda: 100 * size_core_min("linear_history", "heating")
      / sum(size_core_min("linear_history", k) for k in ("heating", "test", "deposit"))),
-    ("and E_red at 110 °C within [[0.01]] %. At 105 °C E_red moves by up to [[3.2]] %, and at 90–100 °C, where the\n"
-     "layers barely carry the tip, by up to a factor [[13]] ([[0.75]] µm, [[90]] °C: [[43.3]] →\n[[575]] MPa), and "
+    # (the 0.01 stands for the sentence before it too: split.csv byte for byte, the states to size.csv's digits)
+    ("and E_red at\n110 °C within [[0.01]] %. At 105 °C E_red moves by up to [[3.2]] %, and at 90–100 °C, where the\n"
+     "layers barely carry the tip, by up to a factor [[13]] ([[0.75]] µm, [[90]] °C: [[43.3]] → [[575]] MPa),\nand "
      "[[3]] cases change between a mean and none",
-     lambda: math.ceil(100 * ered_change(SIZE, SIZE_MAIN, (110,))) / 100, lambda: ered_change(SIZE, SIZE_MAIN, (105,)),
-     lambda: ered_factor(SIZE, SIZE_MAIN, LOW_T)[0], lambda: ered_factor(SIZE, SIZE_MAIN, LOW_T)[3],
-     lambda: [float(r["T_C"]) for r in table(SIZE) if float(r["r_um"]) == ered_factor(SIZE, SIZE_MAIN, LOW_T)[3]
-              and num(r["E_red_MPa"]) == ered_factor(SIZE, SIZE_MAIN, LOW_T)[1]][0],
-     lambda: ered_factor(SIZE, SIZE_MAIN, LOW_T)[1], lambda: ered_factor(SIZE, SIZE_MAIN, LOW_T)[2],
+     lambda: math.ceil(100 * ered_change(SIZE, SIZE_MAIN, (110,))) / 100
+     if same_file(SPLIT, SIZE_MAIN.replace("size.csv", "split.csv")) and states_as(SIZE, SIZE_MAIN) else math.nan,
+     lambda: ered_change(SIZE, SIZE_MAIN, (105,)),
+     *[lambda i=i: ered_factor(SIZE, SIZE_MAIN, LOW_T)[i] for i in (0, 3, 4, 1, 2)],
      lambda: ered_appear(SIZE, SIZE_MAIN)),
-    ("the same series on the other core took [[66.3]] min, [[0.863]] of the time;\nits heating runs [[0.830]] of theirs.",
+    ("the same series on the other core took [[66.3]] min,\n[[0.863]] of the time; its heating runs [[0.830]] of theirs. "
+     "Its `split.csv` and layers' states\nare the same to all digits",
      lambda: minutes(size_wall("linear_nohistory")),
      lambda: size_wall("linear_nohistory") / size_wall("linear_history"),
-     lambda: size_core_min("linear_nohistory", "heating") / size_core_min("linear_history", "heating")),
-    ("stays within [[0.008]] % at 110 °C,\nmoves by up to [[9.9]] % at 105 °C and, at 90–100 °C, by up to a factor "
-     "[[94]] ([[1.5]] µm,\n[[90]] °C: [[58.2]] → [[5458]] MPa).",
+     # (0.830 stands for the sentence after it too: split.csv and the states the same to all digits)
+     lambda: size_core_min("linear_nohistory", "heating") / size_core_min("linear_history", "heating")
+     if same_file(SIZE_MAIN.replace("size.csv", "split.csv"), SIZE_SPR0.replace("size.csv", "split.csv"))
+     and states_as(SIZE_MAIN, SIZE_SPR0) and states_as(SIZE_SPR0, SIZE_MAIN) else math.nan),
+    ("E_red stays within\n[[0.008]] % at 110 °C, moves by up to [[9.9]] % at 105 °C and, at 90–100 °C, by up to a factor\n"
+     "[[10.6]] ([[0.75]] µm, [[90]] °C: [[575]] → [[54.1]] MPa); at [[1.5]] µm and [[90]] °C its unloading fit fails\n"
+     "([[5458]] MPa, above the glass's E/(1 − ν²) = [[3367]] MPa)",
      lambda: math.ceil(1000 * ered_change(SIZE_MAIN, SIZE_SPR0, (110,))) / 1000,
-     lambda: ered_change(SIZE_MAIN, SIZE_SPR0, (105,)), lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[0],
-     lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[3],
-     lambda: [float(r["T_C"]) for r in table(SIZE_MAIN) if float(r["r_um"]) == ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[3]
-              and num(r["E_red_MPa"]) == ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[1]][0],
-     lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[1], lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[2]),
+     lambda: ered_change(SIZE_MAIN, SIZE_SPR0, (105,)),
+     *[lambda i=i: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[i] for i in (0, 3, 4, 1, 2)],
+     lambda: [x[2] for x in ered_pairs(SIZE_MAIN, SIZE_SPR0, LOW_T, admissible=False) if x[1] >= glass_modulus_mpa()][0],
+     lambda: [x[3] for x in ered_pairs(SIZE_MAIN, SIZE_SPR0, LOW_T, admissible=False) if x[1] >= glass_modulus_mpa()][0],
+     lambda: [x[1] for x in ered_pairs(SIZE_MAIN, SIZE_SPR0, LOW_T, admissible=False) if x[1] >= glass_modulus_mpa()][0],
+     glass_modulus_mpa),
 )
 
 # the volume rule's cost (bench/README.md), callgrind counts inside the run loop
@@ -2167,10 +2201,10 @@ claims(
      lambda: value(HEAT_PROTO, "particles", case="size_r1.5_T110", times="numbers"),
      lambda: protocol_ir("heating_test_packing", "numbers") / protocol_ir("heating_test_packing", "formulas"),
      lambda: value(HEAT_PROTO, "particles", case="heating_test_packing", times="numbers")),
-    ("`linear_nohistory` gives the same heating runs in [[0.830]] of the\ntime", lambda: size_core_min(
+    ("series' heating runs take [[0.830]] of the time of 0b21ba4's", lambda: size_core_min(
         "linear_nohistory", "heating") / size_core_min("linear_history", "heating")),
-    ("weak layers' E_red moves by up to a factor [[94]]", lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[0]),
-    ("The size series spends [[79]] %\nof its loop time in its [[35]] heating runs, [[21]] % in its [[75]] indentations",
+    ("weak layers' E_red moves\nby up to a factor [[10.6]]", lambda: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[0]),
+    ("spends [[79]] % of its loop time in its [[35]] heating runs, [[21]] % in its\n[[75]] indentations",
      lambda: 100 * size_core_min("linear_history", "heating")
      / sum(size_core_min("linear_history", k) for k in ("heating", "test", "deposit")),
      lambda: sum(r["run"] == "linear_history" and r["kind"] == "heating" for r in table(SIZE_TIME)),

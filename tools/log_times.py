@@ -12,13 +12,14 @@ give their logs):
   branch    log.*_hold<h>                      a quench branch of the heating series
   test      log.T<T>_site<k>                   an indentation of the size series
   heating   log.T<T>, log.T<T>_nosinter        a heating run of the size series
-            log.heating_T<T>*                  a case of the heating series (any --name
-                                               that run.sh gives, e.g. heating_T100_dt5e-4)
+            log.heating_T<T>*                  a case of the heating series (run.sh's
+                                               names, e.g. heating_T100_dt5e-4)
   other     any other log
 
 --wall NAME=SECONDS adds the wall time of the command that made run NAME (kind wall).
-Core-seconds of a kind are its loop time times its ranks; the command's wall time
-also holds what runs outside LAMMPS's loops (setup, post-processing, waiting jobs).
+Core-seconds of a kind are its loop time times its ranks (one thread per rank); the
+command's wall time also holds what runs outside LAMMPS's loops (setup, post-processing,
+waiting jobs).
 """
 import argparse
 import contextlib
@@ -83,14 +84,14 @@ def main(argv=None):
             ap.error(f"--run {run}: no LAMMPS log with a 'Loop time of' line under {top}")
         rows += found
     runs = [run for run, _ in a.run]
-    for w in a.wall:
-        run, _, seconds = w.partition("=")
+    for wall in a.wall:
+        run, _, seconds = wall.partition("=")
         try:
             t = float(seconds)
         except ValueError:
             t = math.nan
         if run not in runs or not (t >= 0.0 and math.isfinite(t)):
-            ap.error(f"--wall {w}: not NAME=SECONDS with NAME one of the --run names and SECONDS >= 0")
+            ap.error(f"--wall {wall}: not NAME=SECONDS with NAME one of the --run names and SECONDS >= 0")
         rows.append(dict(run=run, kind="wall", log="", seconds=f"{t:.2f}", steps="", ranks=""))
     with (open(a.out, "w", newline="") if a.out else contextlib.nullcontext(sys.stdout)) as f:
         w = csv.DictWriter(f, fieldnames=["run", "kind", "log", "seconds", "steps", "ranks"],
