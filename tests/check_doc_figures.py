@@ -38,6 +38,7 @@ sys.path.insert(0, os.path.join(TOP, "tools"))
 import frenkel as frenkel_tools  # noqa: E402  (Frenkel, modified Frenkel, the free pair)
 import wlf  # noqa: E402  (the WLF shift of sinter/wlf, the heating protocol's equivalent time)
 import indentation_sites  # noqa: E402  (the sites summary's ratio of the means, delta method)
+import log_times  # noqa: E402  (the loop times of a LAMMPS log)
 
 
 # ---- readers ----------------------------------------------------------------------
@@ -153,12 +154,7 @@ def log_section(rel, section, run=0):
 
 def loop_times(rel):
     """the 'Loop time of T on P procs for N steps' lines of a LAMMPS log: [(T, P, N)]"""
-    out = []
-    with open(path(rel)) as f:
-        for line in f:
-            m = re.match(r"Loop time of (\S+) on (\d+) procs for (\d+) steps", line)
-            if m:
-                out.append((float(m.group(1)), int(m.group(2)), int(m.group(3))))
+    out = log_times.loop_times(path(rel))
     if not out:
         raise LookupError(f"{rel}: no 'Loop time of' line")
     return out
@@ -2018,6 +2014,8 @@ claims(
 SIZE_TIME = "examples/size/reference/time_22Dec26.csv"
 SIZE_MAIN = "examples/size/reference/convergence/main_22Dec26/size.csv"    # this source, again
 SIZE_SPR0 = "examples/size/reference/convergence/springs_zero/size.csv"    # pairs on linear_nohistory, times numbers
+SPLIT_MAIN = SIZE_MAIN.replace("size.csv", "split.csv")
+SPLIT_SPR0 = SIZE_SPR0.replace("size.csv", "split.csv")
 GLASS_SET = "potentials/ps_glass_25C_r1.5um.lmp"
 
 
@@ -2040,11 +2038,11 @@ def glass_modulus_mpa():
 def ered_pairs(a, b, temps, admissible=True):
     """(E_red of a, E_red of b, r, T) per case at the temperatures where both have one
     (admissible: both below the glass's modulus, i.e. not a failed unloading fit)"""
-    out = []
+    out, limit = [], glass_modulus_mpa()
     for r in table(a):
         if float(r["T_C"]) in temps:
             x, y = num(r["E_red_MPa"]), value(b, "E_red_MPa", r_um=r["r_um"], T_C=r["T_C"])
-            if math.isnan(x) or math.isnan(y) or (admissible and max(x, y) >= glass_modulus_mpa()):
+            if math.isnan(x) or math.isnan(y) or (admissible and max(x, y) >= limit):
                 continue
             out.append((x, y, float(r["r_um"]), float(r["T_C"])))
     return out
@@ -2060,27 +2058,26 @@ def ered_factor(a, b, temps):
     return max((max(x / y, y / x), x, y, rp, T) for x, y, rp, T in ered_pairs(a, b, temps))
 
 
+def failed_fit(a, b, temps):
+    """(a's, b's, r, T) of the first case where b's E_red exceeds the glass's modulus"""
+    return next(c for c in ered_pairs(a, b, temps, admissible=False) if c[1] >= glass_modulus_mpa())
+
+
 def ered_appear(a, b):
     """the cases with a mean E_red in one file and none in the other"""
     return sum(math.isnan(num(r["E_red_MPa"])) != math.isnan(value(b, "E_red_MPa", r_um=r["r_um"], T_C=r["T_C"]))
                for r in table(a))
 
 
-def last_digit(text):
-    """the unit of the last digit of a number as printed"""
-    mantissa, _, exponent = text.lower().partition("e")
-    decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
-    return 10.0 ** (int(exponent or 0) - decimals)
-
-
 def states_as(ref, other):
-    """1 if the layers' states of other give ref's to ref's digits (every case)"""
+    """1 if the layers' states of other, written as ref writes them, are ref's (every case)"""
     cols = ("x_over_rp", "deltap_over_rp", "coordination", "thickness_over_d", "sphere_volume_fraction")
-    return float(all(abs(num(r[c]) - value(other, c, r_um=r["r_um"], T_C=r["T_C"])) <= 0.5 * last_digit(r[c]) * (1 + 1e-9)
+    return float(all(render(r[c], value(other, c, r_um=r["r_um"], T_C=r["T_C"])) == r[c]
                      for r in table(ref) for c in cols))
 
 
 def same_file(a, b):
+    """1 if two files are the same byte for byte"""
     with open(path(a), "rb") as f, open(path(b), "rb") as g:
         return float(f.read() == g.read())
 
@@ -2099,7 +2096,7 @@ claims(
      "layers barely carry the tip, by up to a factor [[13]] ([[0.75]] µm, [[90]] °C: [[43.3]] → [[575]] MPa),\nand "
      "[[3]] cases change between a mean and none",
      lambda: math.ceil(100 * ered_change(SIZE, SIZE_MAIN, (110,))) / 100
-     if same_file(SPLIT, SIZE_MAIN.replace("size.csv", "split.csv")) and states_as(SIZE, SIZE_MAIN) else math.nan,
+     if same_file(SPLIT, SPLIT_MAIN) and states_as(SIZE, SIZE_MAIN) else math.nan,
      lambda: ered_change(SIZE, SIZE_MAIN, (105,)),
      *[lambda i=i: ered_factor(SIZE, SIZE_MAIN, LOW_T)[i] for i in (0, 3, 4, 1, 2)],
      lambda: ered_appear(SIZE, SIZE_MAIN)),
@@ -2109,17 +2106,15 @@ claims(
      lambda: size_wall("linear_nohistory") / size_wall("linear_history"),
      # (0.830 stands for the sentence after it too: split.csv and the states the same to all digits)
      lambda: size_core_min("linear_nohistory", "heating") / size_core_min("linear_history", "heating")
-     if same_file(SIZE_MAIN.replace("size.csv", "split.csv"), SIZE_SPR0.replace("size.csv", "split.csv"))
-     and states_as(SIZE_MAIN, SIZE_SPR0) and states_as(SIZE_SPR0, SIZE_MAIN) else math.nan),
+     if same_file(SPLIT_MAIN, SPLIT_SPR0) and states_as(SIZE_MAIN, SIZE_SPR0) and states_as(SIZE_SPR0, SIZE_MAIN)
+     else math.nan),
     ("E_red stays within\n[[0.008]] % at 110 °C, moves by up to [[9.9]] % at 105 °C and, at 90–100 °C, by up to a factor\n"
      "[[10.6]] ([[0.75]] µm, [[90]] °C: [[575]] → [[54.1]] MPa); at [[1.5]] µm and [[90]] °C its unloading fit fails\n"
      "([[5458]] MPa, above the glass's E/(1 − ν²) = [[3367]] MPa)",
      lambda: math.ceil(1000 * ered_change(SIZE_MAIN, SIZE_SPR0, (110,))) / 1000,
      lambda: ered_change(SIZE_MAIN, SIZE_SPR0, (105,)),
      *[lambda i=i: ered_factor(SIZE_MAIN, SIZE_SPR0, LOW_T)[i] for i in (0, 3, 4, 1, 2)],
-     lambda: [x[2] for x in ered_pairs(SIZE_MAIN, SIZE_SPR0, LOW_T, admissible=False) if x[1] >= glass_modulus_mpa()][0],
-     lambda: [x[3] for x in ered_pairs(SIZE_MAIN, SIZE_SPR0, LOW_T, admissible=False) if x[1] >= glass_modulus_mpa()][0],
-     lambda: [x[1] for x in ered_pairs(SIZE_MAIN, SIZE_SPR0, LOW_T, admissible=False) if x[1] >= glass_modulus_mpa()][0],
+     *[lambda i=i: failed_fit(SIZE_MAIN, SIZE_SPR0, LOW_T)[i] for i in (2, 3, 1)],
      glass_modulus_mpa),
 )
 
@@ -2990,7 +2985,7 @@ claims(
     "examples/layer/README.md",
     ("gives, bit for bit (the default [[180]] s run's CSV, `reference/layer_n1_default.csv`,\n  is "
      "`reference/conv_dt5e-4.csv`, made with `linear_history`, to all its digits)",
-     lambda: last(DEF_CSV, "t_s") if open(path(DEF_CSV)).read() == open(path(CONV5)).read() else math.nan),
+     lambda: last(DEF_CSV, "t_s") if same_file(DEF_CSV, CONV5) else math.nan),
     ("three history values per contact: [[0.845]] of the\n  instructions",
      lambda: cause("all_three") / cause("tangential_history")),
     ("\"Restart file has [[6]] history\n  values per contact, pair style granular has [[3]]: the first [[3]] are read",

@@ -45,18 +45,24 @@ def kind_of(name):
     return "other"
 
 
+def loop_times(log):
+    """the 'Loop time of T on P procs for N steps' lines of a LAMMPS log: [(T, P, N)]"""
+    out = []
+    with open(log, errors="replace") as f:
+        for line in f:
+            m = LOOP.match(line)
+            if m:
+                out.append((float(m.group(1)), int(m.group(2)), int(m.group(3))))
+    return out
+
+
 def log_rows(run, top):
     rows = []
     for folder, _, files in sorted(os.walk(top)):
         for name in sorted(files):
             if not name.startswith("log."):
                 continue
-            loops = []
-            with open(os.path.join(folder, name), errors="replace") as f:
-                for line in f:
-                    m = LOOP.match(line)
-                    if m:
-                        loops.append((float(m.group(1)), int(m.group(2)), int(m.group(3))))
+            loops = loop_times(os.path.join(folder, name))
             if not loops:
                 continue
             rows.append(dict(run=run, kind=kind_of(name), log=os.path.relpath(os.path.join(folder, name), top),
